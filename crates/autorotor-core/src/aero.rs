@@ -1,0 +1,283 @@
+//! Blade-element aerodynamics (equations.md §5).
+//!
+//! At a station a distance $\varrho$ from the hinge of a blade at azimuth ψ with
+//! flap angle β, the air velocities tangential (meeting the leading edge) and
+//! perpendicular (up through the blade) are
+//! $$U_T = \Omega(e+\varrho\cos\beta) + V\cos\alpha_s\sin\psi - q\sin\psi\,(l+\varrho\sin\beta)$$
+//! $$U_P = (V\sin\alpha_s - v_i)\cos\beta - V\cos\alpha_s\sin\beta\cos\psi - \varrho\dot\beta
+//!        + q\cos\psi\,(\varrho + e\cos\beta + l\sin\beta)$$
+//! Both are affine in $\varrho$, which the loop exploits. The inflow angle is
+//! $\phi = \operatorname{atan2}(U_P, U_T)$, the angle of attack $\alpha = \theta + \phi$,
+//! lift $L' = \tfrac12\rho U^2 c\,c_l$ (only for $x\le B$, tip loss) and drag
+//! $D' = \tfrac12\rho U^2 c\,c_d$ (to the tip). Resolved per unit span:
+//! $F_P = L'\cos\phi + D'\sin\phi$ (normal to the blade, up) and
+//! $F_T = L'\sin\phi - D'\cos\phi$ (in the direction of rotation).
+//!
+//! Reverse flow ($U_T<0$) and a rotor turning backwards need no special case:
+//! atan2 and the 360° section data cover them. Where the relative wind
+//! vanishes ($U = 0$) the section carries no load.
+//!
+//! Blade integrals ($d\varrho = R\,dx$): flap moment $M_A = \int\varrho F_P\,d\varrho$,
+//! torque $Q_n = \int(e+\varrho\cos\beta)F_T\,d\varrho$, and the blade's share of
+//! thrust $\int F_P\cos\beta$, H-force $-\int(F_T\sin\psi + F_P\sin\beta\cos\psi)$,
+//! side force $\int(F_T\cos\psi - F_P\sin\beta\sin\psi)$ and profile power
+//! $\int D'U$.
+//!
+//! The classic **linear test mode** replaces the section by
+//! $F_P = \tfrac12\rho ac|U_T|(\theta U_T + U_P)$,
+//! $F_T = \tfrac12\rho ac(\theta U_P|U_T| + U_P^2\,\mathrm{sgn}\,U_T) - \tfrac12\rho c c_{d0}U_T|U_T|$
+//! (lift parts to $B$ only); without the reverse-flow fix $|U_T|\to U_T$.
+
+use crate::airfoil::Section;
+use crate::quadrature::gauss_legendre_on;
+use crate::rotor::Rotor;
+
+/// How the section forces are obtained.
+#[derive(Clone, Debug)]
+pub enum AeroModel {
+    /// Nonlinear blade element with 360° section data (the default).
+    Section(Section),
+    /// Classic linear aerodynamics for closed-form oracle tests (§5).
+    Linear {
+        lift_slope_per_rad: f64,
+        cd0: f64,
+        /// Use |U_T| (Bailey / Gessow–Crim reverse-flow treatment).
+        reverse_flow_fix: bool,
+    },
+}
+
+impl AeroModel {
+    /// Lift-curve slope used for the Lock number, 1/rad.
+    pub fn nominal_lift_slope_per_rad(&self) -> f64 {
+        match self {
+            AeroModel::Section(Section::Parametric(p)) => p.lift_slope_per_rad,
+            AeroModel::Section(Section::Table(_)) => 2.0 * std::f64::consts::PI * 0.9,
+            AeroModel::Linear { lift_slope_per_rad, .. } => *lift_slope_per_rad,
+        }
+    }
+}
+
+/// Blade kinematics: exact, or the small-angle switch of §5
+/// ($\cos\beta\to1$, $\sin\beta\to\beta$, $U^2\to U_T^2$) for tight oracle tests.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kinematics {
+    Exact,
+    SmallAngle,
+}
+
+/// Radial stations of the blade-element integration: Gauss–Legendre on
+/// $[x_c, B]$ (lift and drag) and on $[B, 1]$ (drag only), equations.md §8.
+#[derive(Clone, Debug)]
+pub struct Stations {
+    /// Distance from the hinge $\varrho = R(x-\xi)$, m.
+    pub rho_m: Vec<f64>,
+    /// Quadrature weight in $d\varrho$, m.
+    pub weight_m: Vec<f64>,
+    /// 1 where lift acts ($x \le B$), 0 outboard of the tip-loss station.
+    pub lift_factor: Vec<f64>,
+    /// Built-in twist at the station $\theta_{tw}x$, rad.
+    pub twist_rad: Vec<f64>,
+}
+
+impl Stations {
+    /// Build the stations for a rotor with `n_lift` points on $[x_c,B]$ and
+    /// `n_tip` on $[B,1]$.
+    pub fn new(rotor: &Rotor, n_lift: usize, n_tip: usize) -> Stations {
+        let r = rotor.radius_m;
+        let xc = rotor.root_cutout_m / r;
+        let xi = rotor.hinge_offset_m / r;
+        let b = rotor.tip_loss;
+        let mut s = Stations {
+            rho_m: Vec::new(),
+            weight_m: Vec::new(),
+            lift_factor: Vec::new(),
+            twist_rad: Vec::new(),
+        };
+        let mut push = |n: usize, a: f64, bb: f64, lift: f64| {
+            if n == 0 || bb <= a {
+                return;
+            }
+            let (x, w) = gauss_legendre_on(n, a, bb);
+            for (xi_k, wk) in x.into_iter().zip(w) {
+                s.rho_m.push(r * (xi_k - xi));
+                s.weight_m.push(r * wk);
+                s.lift_factor.push(lift);
+                s.twist_rad.push(rotor.twist_rad * xi_k);
+            }
+        };
+        push(n_lift, xc, b, 1.0);
+        push(n_tip, b, 1.0, 0.0);
+        s
+    }
+
+    pub fn len(&self) -> usize {
+        self.rho_m.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.rho_m.is_empty()
+    }
+}
+
+/// The flow a blade sees, apart from its own flap state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BladeFlow {
+    /// Rotor speed Ω, rad/s.
+    pub omega_rad_s: f64,
+    /// In-plane free stream $V\cos\alpha_s$, m/s.
+    pub in_plane_m_s: f64,
+    /// Net axial upflow $V\sin\alpha_s - v_i$, m/s.
+    pub upflow_m_s: f64,
+    /// Shaft pitch rate q, rad/s.
+    pub shaft_rate_rad_s: f64,
+    /// Collective θ0, rad.
+    pub collective_rad: f64,
+    /// Air density, kg/m³.
+    pub density_kg_m3: f64,
+    /// Kinematic viscosity, m²/s.
+    pub kinematic_viscosity_m2_s: f64,
+}
+
+/// Loads on one blade, integrated along the span.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BladeLoads {
+    /// Aerodynamic flap moment about the hinge $M_A$, N·m (positive up).
+    pub flap_moment_nm: f64,
+    /// Aerodynamic torque about the shaft $Q_n$, N·m (positive accelerating).
+    pub torque_nm: f64,
+    /// Force along $+z_S$, N.
+    pub thrust_n: f64,
+    /// In-plane force downwind ($x_S$), N.
+    pub h_force_n: f64,
+    /// In-plane force to starboard ($y_S$), N.
+    pub side_force_n: f64,
+    /// Profile power $\int D'U\,d\varrho$, W.
+    pub profile_power_w: f64,
+}
+
+impl BladeLoads {
+    pub fn add(&mut self, o: &BladeLoads) {
+        self.flap_moment_nm += o.flap_moment_nm;
+        self.torque_nm += o.torque_nm;
+        self.thrust_n += o.thrust_n;
+        self.h_force_n += o.h_force_n;
+        self.side_force_n += o.side_force_n;
+        self.profile_power_w += o.profile_power_w;
+    }
+}
+
+/// Integrate the section loads of one blade (equations.md §5).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn blade_loads(
+    rotor: &Rotor,
+    stations: &Stations,
+    aero: &AeroModel,
+    kinematics: Kinematics,
+    flow: &BladeFlow,
+    psi_rad: f64,
+    beta_rad: f64,
+    beta_dot_rad_s: f64,
+) -> BladeLoads {
+    let (sin_b, cos_b) = match kinematics {
+        Kinematics::Exact => beta_rad.sin_cos(),
+        Kinematics::SmallAngle => (beta_rad, 1.0),
+    };
+    let (sin_p, cos_p) = psi_rad.sin_cos();
+    let e = rotor.hinge_offset_m;
+    let l = rotor.pivot_distance_m;
+    let q = flow.shaft_rate_rad_s;
+    let om = flow.omega_rad_s;
+
+    // U_T = ut0 + ϱ·ut1 and U_P = up0 + ϱ·up1 (affine in ϱ).
+    let ut0 = om * e + flow.in_plane_m_s * sin_p - q * sin_p * l;
+    let ut1 = om * cos_b - q * sin_p * sin_b;
+    let up0 = flow.upflow_m_s * cos_b - flow.in_plane_m_s * sin_b * cos_p
+        + q * cos_p * (e * cos_b + l * sin_b);
+    let up1 = -beta_dot_rad_s + q * cos_p;
+
+    let half_rho_c = 0.5 * flow.density_kg_m3 * rotor.chord_m;
+    let mut acc = SpanSums::default();
+
+    match aero {
+        AeroModel::Section(section) => {
+            let re_per_u = rotor.chord_m / flow.kinematic_viscosity_m2_s;
+            let small = kinematics == Kinematics::SmallAngle;
+            for k in 0..stations.len() {
+                let rho = stations.rho_m[k];
+                let ut = ut0 + rho * ut1;
+                let up = up0 + rho * up1;
+                let u2 = ut * ut + up * up;
+                if u2 == 0.0 {
+                    continue; // no relative wind, no load
+                }
+                let u = u2.sqrt();
+                let alpha = flow.collective_rad + stations.twist_rad[k] + up.atan2(ut);
+                let c = section.coefficients(alpha, u * re_per_u);
+                let cl = c.cl * stations.lift_factor[k];
+                // ½ρU²c·(cl cosφ + cd sinφ) with cosφ = U_T/U, sinφ = U_P/U.
+                let q_over_u = half_rho_c * if small { ut * ut / u } else { u };
+                let fp = q_over_u * (cl * ut + c.cd * up);
+                let ft = q_over_u * (cl * up - c.cd * ut);
+                let drag_power = q_over_u * u * c.cd * u;
+                acc.add(stations.weight_m[k], rho, fp, ft, drag_power);
+            }
+        }
+        AeroModel::Linear {
+            lift_slope_per_rad,
+            cd0,
+            reverse_flow_fix,
+        } => {
+            let half_rho_ac = half_rho_c * lift_slope_per_rad;
+            for k in 0..stations.len() {
+                let rho = stations.rho_m[k];
+                let ut = ut0 + rho * ut1;
+                let up = up0 + rho * up1;
+                let theta = flow.collective_rad + stations.twist_rad[k];
+                let lift = half_rho_ac * stations.lift_factor[k];
+                let (abs_ut, sgn_ut) = if *reverse_flow_fix {
+                    (ut.abs(), if ut < 0.0 { -1.0 } else { 1.0 })
+                } else {
+                    (ut, 1.0)
+                };
+                let fp = lift * abs_ut * (theta * ut + up);
+                let ft = lift * (theta * up * abs_ut + up * up * sgn_ut) - half_rho_c * cd0 * ut * abs_ut;
+                let drag_power = half_rho_c * cd0 * ut * ut * abs_ut;
+                acc.add(stations.weight_m[k], rho, fp, ft, drag_power);
+            }
+        }
+    }
+
+    // Moment arms: ϱ about the hinge; e + ϱcosβ about the shaft.
+    BladeLoads {
+        flap_moment_nm: acc.fp_rho,
+        torque_nm: e * acc.ft + cos_b * acc.ft_rho,
+        thrust_n: acc.fp * cos_b,
+        h_force_n: -(acc.ft * sin_p + acc.fp * sin_b * cos_p),
+        side_force_n: acc.ft * cos_p - acc.fp * sin_b * sin_p,
+        profile_power_w: acc.drag_power,
+    }
+}
+
+/// Running span integrals: ∫F_P, ∫ϱF_P, ∫F_T, ∫ϱF_T, ∫D'U.
+#[derive(Default)]
+struct SpanSums {
+    fp: f64,
+    fp_rho: f64,
+    ft: f64,
+    ft_rho: f64,
+    drag_power: f64,
+}
+
+impl SpanSums {
+    #[inline(always)]
+    fn add(&mut self, w: f64, rho: f64, fp: f64, ft: f64, drag_power: f64) {
+        let wfp = w * fp;
+        let wft = w * ft;
+        self.fp += wfp;
+        self.fp_rho += wfp * rho;
+        self.ft += wft;
+        self.ft_rho += wft * rho;
+        self.drag_power += w * drag_power;
+    }
+}

@@ -1,0 +1,96 @@
+//! Airfoil section data: lift, drag and moment coefficients over the full
+//! 360° range of angle of attack, as functions of α and the element Reynolds
+//! number $Re = U c/\nu$ (equations.md §5).
+//!
+//! Two section models:
+//! - [`table::AirfoilTable`]: tabulated 360° polars at one or more Reynolds
+//!   numbers, linear in α and in ln Re (loaded from CSV by [`csv`]).
+//! - [`parametric::ParametricAirfoil`]: linear lift to a stall angle, a
+//!   quadratic drag polar, flat-plate beyond stall (the fallback when no table
+//!   is given, and the section of equations.md §12).
+//!
+//! Angle of attack convention: α in (−π, π], positive nose-up relative to the
+//! local wind; |α| near π is reverse flow (trailing edge first).
+
+pub mod csv;
+pub mod parametric;
+pub mod table;
+
+pub use parametric::ParametricAirfoil;
+pub use table::{AirfoilTable, PolarAtRe};
+
+/// Section coefficients at one angle of attack and Reynolds number.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coefficients {
+    pub cl: f64,
+    pub cd: f64,
+    pub cm: f64,
+}
+
+/// Why airfoil data could not be used.
+#[derive(Debug, thiserror::Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum AirfoilError {
+    #[error("{source_name}: line {line}: {message}")]
+    Parse {
+        source_name: String,
+        line: usize,
+        message: String,
+    },
+    #[error("{source_name}: {message}")]
+    Invalid {
+        source_name: String,
+        message: String,
+    },
+}
+
+/// A blade section: either tabulated or parametric. An enum, not a trait
+/// object, so the hot loop dispatches statically.
+#[derive(Clone, Debug)]
+pub enum Section {
+    Parametric(ParametricAirfoil),
+    Table(AirfoilTable),
+}
+
+impl Section {
+    /// Coefficients at angle of attack `alpha_rad` (any finite angle; wrapped
+    /// to (−π, π]) and Reynolds number `reynolds`.
+    #[inline]
+    pub fn coefficients(&self, alpha_rad: f64, reynolds: f64) -> Coefficients {
+        match self {
+            Section::Parametric(p) => p.coefficients(alpha_rad),
+            Section::Table(t) => t.coefficients(alpha_rad, reynolds),
+        }
+    }
+
+    /// Whether the coefficients depend on the Reynolds number (if not, the
+    /// aerodynamics skips computing it).
+    pub fn uses_reynolds(&self) -> bool {
+        match self {
+            Section::Parametric(_) => false,
+            Section::Table(t) => t.polars().len() > 1,
+        }
+    }
+
+    /// A short human-readable description.
+    pub fn describe(&self) -> String {
+        match self {
+            Section::Parametric(p) => format!(
+                "parametric (a = {:.3}/rad, stall {:.1}°, cd0 = {:.4})",
+                p.lift_slope_per_rad,
+                p.stall_rad.to_degrees(),
+                p.cd0
+            ),
+            Section::Table(t) => {
+                let (lo, hi) = t.reynolds_range();
+                format!(
+                    "table '{}' ({} polars, Re {:.3e}–{:.3e})",
+                    t.name(),
+                    t.polars().len(),
+                    lo,
+                    hi
+                )
+            }
+        }
+    }
+}

@@ -1,0 +1,999 @@
+//! 360° airfoil section tables: `cl`, `cd`, `cm` against angle of attack at one or more
+//! Reynolds numbers.
+//!
+//! Conventions (SI, angles in radians):
+//! - Any finite α is first wrapped into (−π, π] (only when it lies outside):
+//!   α ← α − 2π·⌈(α − π)/2π⌉.
+//! - Within one polar, piecewise-linear in α: for αᵢ ≤ α < αᵢ₊₁,
+//!   c(α) = cᵢ + (cᵢ₊₁ − cᵢ)/(αᵢ₊₁ − αᵢ)·(α − αᵢ), so grid points return the stored values
+//!   exactly.
+//! - Between the two polars that bracket Re, linear in ln Re:
+//!   c = c_lo + w·(c_hi − c_lo), w = (ln Re − ln Re_lo)/(ln Re_hi − ln Re_lo).
+//!   Outside the table's Re range the nearest polar is used as is (held constant, no
+//!   extrapolation); Re ≤ 0 or NaN uses the lowest polar.
+//! - Every polar must span exactly −180°..=+180° (within 1e-9 rad) with equal values at both
+//!   ends (within 1e-6), so the coefficients are continuous across the ±180° seam. Nothing is
+//!   clamped silently: a table that does not cover the circle is rejected.
+//! - A symmetric section may be given on 0°..=180° only, with `mirror = true`; the negative
+//!   side is cl(−α) = −cl(α), cd(−α) = cd(α), cm(−α) = −cm(α).
+//!
+//! The lookup is allocation-free: each polar has a uniform bucket index over [−π, π] giving
+//! the last grid point at or before the bucket start, followed by a short forward scan;
+//! slopes, ln Re and 1/Δln Re are precomputed.
+
+use std::f64::consts::{PI, TAU};
+use std::fmt;
+
+use super::{AirfoilError, Coefficients};
+
+/// Tolerance on the ends of the α range (rad).
+const ALPHA_TOL_RAD: f64 = 1e-9;
+/// Absolute tolerance on cl, cd, cm across the ±180° seam (and the mirror planes).
+const SEAM_TOL: f64 = 1e-6;
+/// Bucket count bounds for the α index.
+const MIN_BUCKETS: usize = 1440;
+const MAX_BUCKETS: usize = 1 << 16;
+/// Bucket starts are taken this far below the exact bucket edge, so that rounding in the
+/// bucket computation can never place the scan start after the right segment.
+const BUCKET_EDGE_MARGIN_RAD: f64 = 1e-12;
+
+/// One polar: coefficients against angle of attack at one Reynolds number.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolarAtRe {
+    /// Reynolds number (> 0).
+    pub reynolds: f64,
+    /// Angles of attack (rad), strictly increasing.
+    pub alpha_rad: Vec<f64>,
+    /// Lift coefficient at each angle.
+    pub cl: Vec<f64>,
+    /// Drag coefficient at each angle (≥ 0).
+    pub cd: Vec<f64>,
+    /// Pitching-moment coefficient at each angle (zeros when not given).
+    pub cm: Vec<f64>,
+}
+
+/// Grid point with the slopes (per radian) of the segment that starts there; the last point
+/// has zero slopes so that α at or beyond the last grid angle returns its values exactly.
+#[derive(Clone, Copy, Debug)]
+#[repr(C, align(64))]
+struct Node {
+    alpha_rad: f64,
+    cl: f64,
+    cd: f64,
+    cm: f64,
+    dcl_per_rad: f64,
+    dcd_per_rad: f64,
+    dcm_per_rad: f64,
+}
+
+/// Lookup acceleration for one polar.
+#[derive(Clone)]
+struct Lookup {
+    nodes: Vec<Node>,
+    /// For bucket k (start −π + k·h), the last node index at or before the start.
+    bucket_start: Vec<u32>,
+}
+
+impl Lookup {
+    fn build(polar: &PolarAtRe, n_buckets: usize) -> Result<Lookup, String> {
+        let n = polar.alpha_rad.len();
+        let mut nodes = Vec::with_capacity(n);
+        for i in 0..n {
+            let (dcl, dcd, dcm) = if i + 1 < n {
+                let inv_dalpha = 1.0 / (polar.alpha_rad[i + 1] - polar.alpha_rad[i]);
+                (
+                    (polar.cl[i + 1] - polar.cl[i]) * inv_dalpha,
+                    (polar.cd[i + 1] - polar.cd[i]) * inv_dalpha,
+                    (polar.cm[i + 1] - polar.cm[i]) * inv_dalpha,
+                )
+            } else {
+                (0.0, 0.0, 0.0)
+            };
+            if !(dcl.is_finite() && dcd.is_finite() && dcm.is_finite()) {
+                return Err(format!(
+                    "{}: slope between α = {} and the next angle is not finite \
+                     (angles too close together)",
+                    re_label(polar.reynolds),
+                    fmt_deg(polar.alpha_rad[i])
+                ));
+            }
+            nodes.push(Node {
+                alpha_rad: polar.alpha_rad[i],
+                cl: polar.cl[i],
+                cd: polar.cd[i],
+                cm: polar.cm[i],
+                dcl_per_rad: dcl,
+                dcd_per_rad: dcd,
+                dcm_per_rad: dcm,
+            });
+        }
+        let bucket_width_rad = TAU / n_buckets as f64;
+        let mut bucket_start = Vec::with_capacity(n_buckets);
+        let mut i = 0usize;
+        for k in 0..n_buckets {
+            let edge_rad = -PI + k as f64 * bucket_width_rad - BUCKET_EDGE_MARGIN_RAD;
+            while i + 1 < n && polar.alpha_rad[i + 1] <= edge_rad {
+                i += 1;
+            }
+            // n ≤ u32::MAX is checked by the caller.
+            bucket_start.push(i as u32);
+        }
+        Ok(Lookup {
+            nodes,
+            bucket_start,
+        })
+    }
+
+    /// Index of the segment containing `alpha_rad` (last node if at or beyond it).
+    #[inline(always)]
+    fn segment(&self, alpha_rad: f64, inv_bucket_width_rad: f64) -> usize {
+        // Saturating cast: NaN and α < −π give bucket 0.
+        let bucket = ((alpha_rad + PI) * inv_bucket_width_rad) as usize;
+        let bucket = bucket.min(self.bucket_start.len() - 1);
+        let mut i = self.bucket_start[bucket] as usize;
+        let last = self.nodes.len() - 1;
+        while i < last && self.nodes[i + 1].alpha_rad <= alpha_rad {
+            i += 1;
+        }
+        i
+    }
+
+    #[inline(always)]
+    fn eval(&self, i: usize, alpha_rad: f64) -> Coefficients {
+        let node = &self.nodes[i];
+        let d_rad = alpha_rad - node.alpha_rad;
+        Coefficients {
+            cl: node.cl + node.dcl_per_rad * d_rad,
+            cd: node.cd + node.dcd_per_rad * d_rad,
+            cm: node.cm + node.dcm_per_rad * d_rad,
+        }
+    }
+}
+
+/// A 360° airfoil table at one or more Reynolds numbers (see the module docs for the
+/// interpolation rules).
+#[derive(Clone)]
+pub struct AirfoilTable {
+    name: String,
+    /// Sorted by Reynolds number, ascending.
+    polars: Vec<PolarAtRe>,
+    lookups: Vec<Lookup>,
+    reynolds: Vec<f64>,
+    /// ln Re of each polar (by [`FastLn`], so that w = 0 exactly at a polar's own Re).
+    ln_reynolds: Vec<f64>,
+    /// 1 / (ln Re_{j+1} − ln Re_j) for each interval.
+    inv_dln_reynolds: Vec<f64>,
+    fast_ln: Box<FastLn>,
+    inv_bucket_width_rad: f64,
+    /// All polars share the same α grid, so one segment search serves them all.
+    common_grid: bool,
+}
+
+impl fmt::Debug for AirfoilTable {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("AirfoilTable")
+            .field("name", &self.name)
+            .field("reynolds", &self.reynolds)
+            .field(
+                "points",
+                &self
+                    .polars
+                    .iter()
+                    .map(|p| p.alpha_rad.len())
+                    .collect::<Vec<_>>(),
+            )
+            .finish_non_exhaustive()
+    }
+}
+
+impl AirfoilTable {
+    /// Validates the polars and builds the table (polars may be given in any Re order).
+    ///
+    /// With `mirror = true` each polar must span exactly 0°..=180° and is mirrored onto the
+    /// negative side; otherwise each must span −180°..=+180°. See the module docs.
+    pub fn new(
+        name: impl Into<String>,
+        polars: Vec<PolarAtRe>,
+        mirror: bool,
+    ) -> Result<AirfoilTable, AirfoilError> {
+        let name = name.into();
+        match Self::build(&name, polars, mirror) {
+            Ok(table) => Ok(table),
+            Err(message) => Err(AirfoilError::Invalid {
+                source_name: name,
+                message,
+            }),
+        }
+    }
+
+    fn build(name: &str, polars: Vec<PolarAtRe>, mirror: bool) -> Result<AirfoilTable, String> {
+        if polars.is_empty() {
+            return Err("no polars given (need at least one Reynolds number)".to_string());
+        }
+        let mut full = Vec::with_capacity(polars.len());
+        for polar in polars {
+            check_basic(&polar)?;
+            let polar = if mirror { mirror_polar(polar)? } else { polar };
+            check_coverage(&polar)?;
+            check_seam(&polar)?;
+            full.push(polar);
+        }
+        full.sort_by(|a, b| a.reynolds.total_cmp(&b.reynolds));
+        for pair in full.windows(2) {
+            if pair[0].reynolds == pair[1].reynolds {
+                return Err(format!(
+                    "Reynolds number {} is given twice; each polar needs a distinct Re",
+                    pair[0].reynolds
+                ));
+            }
+        }
+
+        let max_points = full.iter().map(|p| p.alpha_rad.len()).max().unwrap_or(0);
+        if max_points > u32::MAX as usize {
+            return Err(format!("too many points in one polar ({max_points})"));
+        }
+        let n_buckets = max_points.saturating_mul(4).clamp(MIN_BUCKETS, MAX_BUCKETS);
+        let lookups = full
+            .iter()
+            .map(|p| Lookup::build(p, n_buckets))
+            .collect::<Result<Vec<_>, _>>()?;
+        let reynolds: Vec<f64> = full.iter().map(|p| p.reynolds).collect();
+        let fast_ln = Box::new(FastLn::new());
+        let ln_reynolds: Vec<f64> = reynolds.iter().map(|&re| fast_ln.ln(re)).collect();
+        let inv_dln_reynolds = ln_reynolds
+            .windows(2)
+            .map(|w| 1.0 / (w[1] - w[0]))
+            .collect();
+        let common_grid = full.iter().all(|p| p.alpha_rad == full[0].alpha_rad);
+        Ok(AirfoilTable {
+            name: name.to_string(),
+            polars: full,
+            lookups,
+            reynolds,
+            ln_reynolds,
+            inv_dln_reynolds,
+            fast_ln,
+            inv_bucket_width_rad: n_buckets as f64 / TAU,
+            common_grid,
+        })
+    }
+
+    /// Table name (as given to [`AirfoilTable::new`]).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The full-circle polars (after mirroring), sorted by Reynolds number ascending.
+    pub fn polars(&self) -> &[PolarAtRe] {
+        &self.polars
+    }
+
+    /// Lowest and highest Reynolds numbers in the table.
+    pub fn reynolds_range(&self) -> (f64, f64) {
+        (self.reynolds[0], self.reynolds[self.reynolds.len() - 1])
+    }
+
+    /// Section coefficients at angle of attack `alpha_rad` (any finite angle; wrapped into
+    /// (−π, π]) and Reynolds number `reynolds`.
+    ///
+    /// Linear in α within a polar and linear in ln Re between the bracketing polars. Beyond
+    /// the table's Re range the nearest polar is held constant (no extrapolation); Re ≤ 0 or
+    /// NaN uses the lowest polar. A non-finite α gives NaN coefficients.
+    #[inline]
+    pub fn coefficients(&self, alpha_rad: f64, reynolds: f64) -> Coefficients {
+        let alpha_rad = wrap_alpha_rad(alpha_rad);
+        let last = self.lookups.len() - 1;
+        // Explicit branch: Re ≤ 0, NaN, or at/below the lowest polar → lowest polar (no ln).
+        if reynolds.is_nan() || reynolds <= self.reynolds[0] {
+            return self.single(0, alpha_rad);
+        }
+        if reynolds >= self.reynolds[last] {
+            return self.single(last, alpha_rad);
+        }
+        // Here reynolds[0] < Re < reynolds[last], so the scan stops at j + 1 ≤ last.
+        let mut j = 0;
+        while self.reynolds[j + 1] <= reynolds {
+            j += 1;
+        }
+        // Re is finite and normal here (strictly between two valid Reynolds numbers).
+        let w = (self.fast_ln.ln(reynolds) - self.ln_reynolds[j]) * self.inv_dln_reynolds[j];
+        let lo_table = &self.lookups[j];
+        let hi_table = &self.lookups[j + 1];
+        let i_lo = lo_table.segment(alpha_rad, self.inv_bucket_width_rad);
+        let i_hi = if self.common_grid {
+            i_lo
+        } else {
+            hi_table.segment(alpha_rad, self.inv_bucket_width_rad)
+        };
+        let lo = lo_table.eval(i_lo, alpha_rad);
+        let hi = hi_table.eval(i_hi, alpha_rad);
+        Coefficients {
+            cl: lo.cl + w * (hi.cl - lo.cl),
+            cd: lo.cd + w * (hi.cd - lo.cd),
+            cm: lo.cm + w * (hi.cm - lo.cm),
+        }
+    }
+
+    #[inline(always)]
+    fn single(&self, j: usize, alpha_rad: f64) -> Coefficients {
+        let table = &self.lookups[j];
+        table.eval(
+            table.segment(alpha_rad, self.inv_bucket_width_rad),
+            alpha_rad,
+        )
+    }
+}
+
+/// Wraps an angle into (−π, π]; angles already inside are returned unchanged.
+#[inline(always)]
+fn wrap_alpha_rad(alpha_rad: f64) -> f64 {
+    if alpha_rad > PI || alpha_rad <= -PI {
+        alpha_rad - TAU * ceil_fast((alpha_rad - PI) * (1.0 / TAU))
+    } else {
+        alpha_rad
+    }
+}
+
+/// `x.ceil()` without the libm call that the baseline x86-64 target needs; NaN and ±∞ pass
+/// through.
+#[inline(always)]
+fn ceil_fast(x: f64) -> f64 {
+    // 2⁵²: every float of this magnitude or more is already an integer.
+    if x.abs() < 4_503_599_627_370_496.0 {
+        let t = x as i64 as f64; // truncates towards zero
+        if t < x {
+            t + 1.0
+        } else {
+            t
+        }
+    } else {
+        x
+    }
+}
+
+/// Table-driven natural logarithm for finite, positive, normal arguments (within a few ulp of
+/// `f64::ln`), cheap enough to inline into the hot path.
+///
+/// x = 2ᵉ·m, m ∈ [1, 2); c = centre of the 1/128-wide cell holding m; then
+/// ln x = e·ln 2 + ln c + ln(1 + r), r = (m − c)/c, |r| < 2⁻⁸, with a degree-6 series for
+/// ln(1 + r) (truncation < 1e-17).
+#[derive(Clone)]
+struct FastLn {
+    ln_c: [f64; 128],
+    inv_c: [f64; 128],
+}
+
+impl FastLn {
+    const MANTISSA_MASK: u64 = (1 << 52) - 1;
+    const ONE_BITS: u64 = 0x3ff0_0000_0000_0000;
+
+    fn new() -> FastLn {
+        let mut ln_c = [0.0; 128];
+        let mut inv_c = [0.0; 128];
+        for j in 0..128 {
+            let c = 1.0 + (j as f64 + 0.5) / 128.0;
+            ln_c[j] = c.ln();
+            inv_c[j] = 1.0 / c;
+        }
+        FastLn { ln_c, inv_c }
+    }
+
+    #[inline(always)]
+    fn ln(&self, x: f64) -> f64 {
+        let bits = x.to_bits();
+        let exponent = ((bits >> 52) & 0x7ff) as i64 - 1023;
+        let j = ((bits >> 45) & 0x7f) as usize;
+        let m = f64::from_bits((bits & Self::MANTISSA_MASK) | Self::ONE_BITS);
+        // Cell centre: keep the top 7 mantissa bits, set the 8th (exact).
+        let c = f64::from_bits(
+            (bits & (Self::MANTISSA_MASK & !((1 << 45) - 1))) | Self::ONE_BITS | (1 << 44),
+        );
+        let r = (m - c) * self.inv_c[j]; // m − c is exact
+        let series = r
+            * (1.0
+                - r * (1.0 / 2.0
+                    - r * (1.0 / 3.0 - r * (1.0 / 4.0 - r * (1.0 / 5.0 - r * (1.0 / 6.0))))));
+        exponent as f64 * std::f64::consts::LN_2 + (self.ln_c[j] + series)
+    }
+}
+
+fn re_label(reynolds: f64) -> String {
+    format!("Re = {reynolds} table")
+}
+
+/// Degrees with at most 4 decimals, trailing zeros removed (e.g. "180°", "12.5°").
+fn fmt_deg(angle_rad: f64) -> String {
+    let deg = angle_rad.to_degrees();
+    if !deg.is_finite() {
+        return format!("{deg}°");
+    }
+    let deg = if deg.abs() < 5e-5 { 0.0 } else { deg };
+    let s = format!("{deg:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    format!("{s}°")
+}
+
+fn fmt_range(alpha_rad: &[f64]) -> String {
+    match (alpha_rad.first(), alpha_rad.last()) {
+        (Some(&a0), Some(&a1)) => format!("{}..={}", fmt_deg(a0), fmt_deg(a1)),
+        _ => "nothing".to_string(),
+    }
+}
+
+/// Re, lengths, finiteness, ordering and cd ≥ 0.
+fn check_basic(p: &PolarAtRe) -> Result<(), String> {
+    // `is_normal` also excludes subnormals, which [`FastLn`] does not handle.
+    if !(p.reynolds.is_normal() && p.reynolds > 0.0) {
+        return Err(format!(
+            "Reynolds number must be finite and > 0, found {}",
+            p.reynolds
+        ));
+    }
+    let label = re_label(p.reynolds);
+    let n = p.alpha_rad.len();
+    if p.cl.len() != n || p.cd.len() != n || p.cm.len() != n {
+        return Err(format!(
+            "{label}: inconsistent lengths: {n} angles, {} cl, {} cd, {} cm \
+             (give cm as zeros when not known)",
+            p.cl.len(),
+            p.cd.len(),
+            p.cm.len()
+        ));
+    }
+    if n < 2 {
+        return Err(format!("{label}: needs at least 2 points, found {n}"));
+    }
+    for (i, &a) in p.alpha_rad.iter().enumerate() {
+        if !a.is_finite() {
+            return Err(format!(
+                "{label}: angle of attack at point {i} is not finite ({a})"
+            ));
+        }
+        for (what, values) in [("cl", &p.cl), ("cd", &p.cd), ("cm", &p.cm)] {
+            if !values[i].is_finite() {
+                return Err(format!(
+                    "{label}: {what} at α = {} is not finite ({})",
+                    fmt_deg(a),
+                    values[i]
+                ));
+            }
+        }
+        if p.cd[i] < 0.0 {
+            return Err(format!(
+                "{label}: cd at α = {} is negative ({}); drag coefficients must be ≥ 0",
+                fmt_deg(a),
+                p.cd[i]
+            ));
+        }
+        if i > 0 && a <= p.alpha_rad[i - 1] {
+            return Err(format!(
+                "{label}: angles of attack must be strictly increasing, but α = {} \
+                 (point {i}) follows α = {}",
+                fmt_deg(a),
+                fmt_deg(p.alpha_rad[i - 1])
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Builds the full circle from 0..=180° data of a symmetric section.
+fn mirror_polar(p: PolarAtRe) -> Result<PolarAtRe, String> {
+    let label = re_label(p.reynolds);
+    let n = p.alpha_rad.len();
+    let (a0, a1) = (p.alpha_rad[0], p.alpha_rad[n - 1]);
+    if a0 < 0.0 {
+        return Err(format!(
+            "{label}: mirroring expects 0°..=180° only, but the data contain negative angles \
+             (range {}); give only 0°..=180° or disable mirroring for a full 360° table",
+            fmt_range(&p.alpha_rad)
+        ));
+    }
+    if a0 > ALPHA_TOL_RAD || (a1 - PI).abs() > ALPHA_TOL_RAD {
+        return Err(format!(
+            "{label}: mirroring expects α to span exactly 0°..=180° (within 1e-9 rad), \
+             but the data cover {}",
+            fmt_range(&p.alpha_rad)
+        ));
+    }
+    for (i, at) in [(0, "0°"), (n - 1, "180°")] {
+        for (what, values) in [("cl", &p.cl), ("cm", &p.cm)] {
+            if (2.0 * values[i]).abs() > SEAM_TOL {
+                return Err(format!(
+                    "{label}: a symmetric section needs {what} = 0 at {at} (mirrored values \
+                     must agree within {SEAM_TOL:e}), found {}",
+                    values[i]
+                ));
+            }
+        }
+    }
+    let m = 2 * n - 1;
+    let mut out = PolarAtRe {
+        reynolds: p.reynolds,
+        alpha_rad: Vec::with_capacity(m),
+        cl: Vec::with_capacity(m),
+        cd: Vec::with_capacity(m),
+        cm: Vec::with_capacity(m),
+    };
+    for i in (1..n).rev() {
+        out.alpha_rad.push(-p.alpha_rad[i]);
+        out.cl.push(-p.cl[i]);
+        out.cd.push(p.cd[i]);
+        out.cm.push(-p.cm[i]);
+    }
+    out.alpha_rad.extend_from_slice(&p.alpha_rad);
+    out.cl.extend_from_slice(&p.cl);
+    out.cd.extend_from_slice(&p.cd);
+    out.cm.extend_from_slice(&p.cm);
+    Ok(out)
+}
+
+fn check_coverage(p: &PolarAtRe) -> Result<(), String> {
+    let n = p.alpha_rad.len();
+    let (a0, a1) = (p.alpha_rad[0], p.alpha_rad[n - 1]);
+    if (a0 + PI).abs() > ALPHA_TOL_RAD || (a1 - PI).abs() > ALPHA_TOL_RAD {
+        return Err(format!(
+            "{}: the data cover α = {}, but a 360° table must span exactly -180°..=180° \
+             (within 1e-9 rad); for a symmetric section give 0°..=180° and enable mirroring, \
+             otherwise extend the data to the full 360°",
+            re_label(p.reynolds),
+            fmt_range(&p.alpha_rad)
+        ));
+    }
+    Ok(())
+}
+
+fn check_seam(p: &PolarAtRe) -> Result<(), String> {
+    let n = p.alpha_rad.len();
+    for (what, values) in [("cl", &p.cl), ("cd", &p.cd), ("cm", &p.cm)] {
+        let (v0, v1) = (values[0], values[n - 1]);
+        if (v1 - v0).abs() > SEAM_TOL {
+            return Err(format!(
+                "{}: {what} differs across the ±180° seam ({v0} at -180°, {v1} at 180°); \
+                 the values at both ends must agree within {SEAM_TOL:e}",
+                re_label(p.reynolds)
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// Full-circle polar on a uniform grid of `n_intervals` with smooth periodic data.
+    fn full_polar(reynolds: f64, n_intervals: usize, offset: f64) -> PolarAtRe {
+        let alpha_rad: Vec<f64> = (0..=n_intervals)
+            .map(|i| -PI + TAU * i as f64 / n_intervals as f64)
+            .collect();
+        let mut alpha_rad = alpha_rad;
+        let last = alpha_rad.len() - 1;
+        alpha_rad[0] = -PI;
+        alpha_rad[last] = PI;
+        PolarAtRe {
+            reynolds,
+            cl: alpha_rad
+                .iter()
+                .map(|a| offset + 1.2 * (2.0 * a).sin())
+                .collect(),
+            cd: alpha_rad
+                .iter()
+                .map(|a| offset.abs() + 0.01 + 1.8 * a.sin().powi(2))
+                .collect(),
+            cm: alpha_rad.iter().map(|a| -0.1 * a.sin() + offset).collect(),
+            alpha_rad,
+        }
+    }
+
+    /// Half-circle (0..=180°) symmetric-section polar.
+    fn half_polar(reynolds: f64, n_intervals: usize) -> PolarAtRe {
+        let mut alpha_rad: Vec<f64> = (0..=n_intervals)
+            .map(|i| PI * i as f64 / n_intervals as f64)
+            .collect();
+        alpha_rad[n_intervals] = PI;
+        PolarAtRe {
+            reynolds,
+            cl: alpha_rad
+                .iter()
+                .map(|a| 1.1 * (2.0 * a).sin() + 0.05 * (4.0 * a).sin())
+                .collect(),
+            cd: alpha_rad
+                .iter()
+                .map(|a| 0.008 + 1.9 * a.sin().powi(2))
+                .collect(),
+            cm: alpha_rad.iter().map(|a| -0.12 * a.sin()).collect(),
+            alpha_rad,
+        }
+    }
+
+    fn invalid_message(err: AirfoilError) -> String {
+        match err {
+            AirfoilError::Invalid { message, .. } => message,
+            other => panic!("expected Invalid, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn grid_values_exact_at_grid_points() {
+        let table = AirfoilTable::new("t", vec![full_polar(2e5, 72, 0.0)], false).unwrap();
+        let p = &table.polars()[0];
+        for i in 0..p.alpha_rad.len() {
+            let c = table.coefficients(p.alpha_rad[i], 2e5);
+            // α = −π wraps to +π, whose values agree within the seam tolerance.
+            if i == 0 {
+                assert!((c.cl - p.cl[0]).abs() < 1e-12);
+                continue;
+            }
+            assert_eq!(c.cl, p.cl[i], "cl at point {i}");
+            assert_eq!(c.cd, p.cd[i], "cd at point {i}");
+            assert_eq!(c.cm, p.cm[i], "cm at point {i}");
+        }
+        // Non-uniform grid and several Re: exact at an interior polar's own Re.
+        let mut irregular = full_polar(1e6, 50, 0.3);
+        irregular.alpha_rad[10] += 0.01;
+        irregular.alpha_rad[11] -= 0.004;
+        let table = AirfoilTable::new(
+            "t3",
+            vec![
+                full_polar(1e7, 90, -0.1),
+                irregular.clone(),
+                full_polar(1e5, 36, 0.1),
+            ],
+            false,
+        )
+        .unwrap();
+        for i in 1..irregular.alpha_rad.len() {
+            let c = table.coefficients(irregular.alpha_rad[i], 1e6);
+            assert_eq!(c.cl, irregular.cl[i]);
+            assert_eq!(c.cd, irregular.cd[i]);
+            assert_eq!(c.cm, irregular.cm[i]);
+        }
+    }
+
+    #[test]
+    fn mirrored_grid_values_exact() {
+        let half = half_polar(3.6e5, 90);
+        let table = AirfoilTable::new("m", vec![half.clone()], true).unwrap();
+        assert_eq!(table.polars()[0].alpha_rad.len(), 2 * 91 - 1);
+        for i in 0..half.alpha_rad.len() {
+            let a = half.alpha_rad[i];
+            let c = table.coefficients(a, 3.6e5);
+            assert_eq!((c.cl, c.cd, c.cm), (half.cl[i], half.cd[i], half.cm[i]));
+            if i + 1 < half.alpha_rad.len() {
+                let c = table.coefficients(-a, 3.6e5);
+                assert_eq!((c.cl, c.cd, c.cm), (-half.cl[i], half.cd[i], -half.cm[i]));
+            }
+        }
+    }
+
+    #[test]
+    fn continuous_across_seam_and_wraps() {
+        let table = AirfoilTable::new(
+            "s",
+            vec![full_polar(1e5, 37, 0.2), full_polar(1e6, 80, -0.2)],
+            false,
+        )
+        .unwrap();
+        for re in [5e4, 1e5, 3e5, 1e6, 2e6] {
+            let a = table.coefficients(PI - 1e-9, re);
+            let b = table.coefficients(-PI + 1e-9, re);
+            assert!((a.cl - b.cl).abs() < 1e-6, "{a:?} vs {b:?}");
+            assert!((a.cd - b.cd).abs() < 1e-6);
+            assert!((a.cm - b.cm).abs() < 1e-6);
+            assert_eq!(table.coefficients(-PI, re), table.coefficients(PI, re));
+        }
+        for alpha in [-3.0, -1.0, 0.0, 0.4, 2.9, PI] {
+            let base = table.coefficients(alpha, 4e5);
+            for k in [-3.0, -1.0, 1.0, 5.0] {
+                let c = table.coefficients(alpha + k * TAU, 4e5);
+                assert!((c.cl - base.cl).abs() < 1e-9, "α {alpha} k {k}");
+                assert!((c.cd - base.cd).abs() < 1e-9);
+            }
+        }
+        assert!(table.coefficients(f64::NAN, 1e5).cl.is_nan());
+        assert!(table.coefficients(f64::INFINITY, 1e5).cl.is_nan());
+    }
+
+    #[test]
+    fn wrap_into_half_open_interval() {
+        assert_eq!(wrap_alpha_rad(PI), PI);
+        assert_eq!(wrap_alpha_rad(-PI), PI);
+        assert_eq!(wrap_alpha_rad(0.5), 0.5);
+        for a in [3.5, -3.5, 7.0, -20.0, 100.0, 3.0 * PI, -3.0 * PI] {
+            let w = wrap_alpha_rad(a);
+            assert!(w > -PI - 1e-12 && w <= PI + 1e-12, "{a} -> {w}");
+            let turns = (a - w) / TAU;
+            assert!((turns - turns.round()).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn fast_ceil_matches_ceil() {
+        for x in [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            1.5,
+            -1.5,
+            2.0,
+            1e15 + 0.5,
+            -1e15 - 0.5,
+            1e300,
+        ] {
+            assert_eq!(ceil_fast(x), x.ceil(), "{x}");
+        }
+        assert!(ceil_fast(f64::NAN).is_nan());
+        assert_eq!(ceil_fast(f64::INFINITY), f64::INFINITY);
+    }
+
+    #[test]
+    fn fast_ln_matches_std() {
+        let f = FastLn::new();
+        let mut x = f64::MIN_POSITIVE;
+        while x < 1e300 {
+            for k in 0..200 {
+                let y = x * (1.0 + k as f64 * 0.00731);
+                let (fast, std) = (f.ln(y), y.ln());
+                assert!(
+                    (fast - std).abs() <= 4.0 * f64::EPSILON * std.abs().max(1.0),
+                    "ln {y}: {fast} vs {std}"
+                );
+            }
+            x *= 1.7;
+        }
+        assert!(f.ln(1.0).abs() < 1e-16);
+    }
+
+    #[test]
+    fn mirror_symmetry() {
+        let table =
+            AirfoilTable::new("m", vec![half_polar(1e5, 60), half_polar(1e6, 97)], true).unwrap();
+        for k in 0..=400 {
+            let a = PI * k as f64 / 400.0 + 0.0013;
+            for re in [1e5, 3e5, 1e6] {
+                let p = table.coefficients(a, re);
+                let m = table.coefficients(-a, re);
+                assert!((p.cl + m.cl).abs() < 1e-12, "cl odd at {a}");
+                assert!((p.cd - m.cd).abs() < 1e-12, "cd even at {a}");
+                assert!((p.cm + m.cm).abs() < 1e-12, "cm odd at {a}");
+            }
+        }
+    }
+
+    #[test]
+    fn log_re_interpolation_midway() {
+        let table = AirfoilTable::new(
+            "re",
+            vec![full_polar(1e6, 72, 0.5), full_polar(1e5, 72, 0.1)],
+            false,
+        )
+        .unwrap();
+        let re_mid = 1e11_f64.sqrt();
+        for alpha in [-2.0, -0.3, 0.0, 0.17, 1.0, 3.1] {
+            let lo = table.coefficients(alpha, 1e5);
+            let hi = table.coefficients(alpha, 1e6);
+            let mid = table.coefficients(alpha, re_mid);
+            assert!((mid.cl - 0.5 * (lo.cl + hi.cl)).abs() < 1e-12);
+            assert!((mid.cd - 0.5 * (lo.cd + hi.cd)).abs() < 1e-12);
+            assert!((mid.cm - 0.5 * (lo.cm + hi.cm)).abs() < 1e-12);
+        }
+        // Different grids (no shared α search) give the same rule.
+        let table = AirfoilTable::new(
+            "re2",
+            vec![full_polar(1e5, 72, 0.1), full_polar(1e6, 100, 0.5)],
+            false,
+        )
+        .unwrap();
+        let lo = table.coefficients(0.3, 1e5);
+        let hi = table.coefficients(0.3, 1e6);
+        let mid = table.coefficients(0.3, re_mid);
+        assert!((mid.cl - 0.5 * (lo.cl + hi.cl)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn reynolds_held_constant_outside_range() {
+        let table = AirfoilTable::new(
+            "c",
+            vec![
+                full_polar(1e5, 36, 0.1),
+                full_polar(1e6, 36, 0.5),
+                full_polar(1e7, 36, 0.9),
+            ],
+            false,
+        )
+        .unwrap();
+        assert_eq!(table.reynolds_range(), (1e5, 1e7));
+        assert_eq!(table.name(), "c");
+        let alpha = 0.2;
+        let lowest = table.coefficients(alpha, 1e5);
+        let highest = table.coefficients(alpha, 1e7);
+        for re in [5e4, 1.0, 0.0, -3e5, f64::NAN, f64::NEG_INFINITY] {
+            assert_eq!(table.coefficients(alpha, re), lowest, "Re {re}");
+        }
+        for re in [2e7, 1e12, f64::INFINITY] {
+            assert_eq!(table.coefficients(alpha, re), highest, "Re {re}");
+        }
+        let single = AirfoilTable::new("one", vec![full_polar(1e5, 36, 0.1)], false).unwrap();
+        for re in [f64::NAN, -1.0, 1e5, 1e9] {
+            assert_eq!(single.coefficients(alpha, re), lowest);
+        }
+    }
+
+    #[test]
+    fn polars_sorted_by_reynolds() {
+        let table = AirfoilTable::new(
+            "s",
+            vec![full_polar(3e6, 36, 0.0), full_polar(2e4, 36, 0.0)],
+            false,
+        )
+        .unwrap();
+        let re: Vec<f64> = table.polars().iter().map(|p| p.reynolds).collect();
+        assert_eq!(re, vec![2e4, 3e6]);
+    }
+
+    #[test]
+    fn rejects_table_not_covering_circle() {
+        let mut p = full_polar(1e5, 36, 0.0);
+        p.alpha_rad.truncate(28); // ends at 90°
+        p.cl.truncate(28);
+        p.cd.truncate(28);
+        p.cm.truncate(28);
+        let msg = invalid_message(AirfoilTable::new("short", vec![p], false).unwrap_err());
+        assert!(msg.contains("Re = 100000"), "{msg}");
+        assert!(msg.contains("-180°..=90°"), "{msg}");
+        assert!(msg.contains("mirror"), "{msg}");
+        assert!(msg.contains("360"), "{msg}");
+
+        // Half-circle data without mirroring.
+        let msg = invalid_message(
+            AirfoilTable::new("half", vec![half_polar(1e5, 18)], false).unwrap_err(),
+        );
+        assert!(msg.contains("0°..=180°"), "{msg}");
+    }
+
+    #[test]
+    fn rejects_bad_mirror_input() {
+        let full = full_polar(2e5, 36, 0.0);
+        let msg = invalid_message(AirfoilTable::new("m", vec![full], true).unwrap_err());
+        assert!(msg.contains("negative"), "{msg}");
+        assert!(msg.contains("Re = 200000"), "{msg}");
+
+        let mut short = half_polar(2e5, 18);
+        for v in [
+            &mut short.alpha_rad,
+            &mut short.cl,
+            &mut short.cd,
+            &mut short.cm,
+        ] {
+            v.truncate(10);
+        }
+        let msg = invalid_message(AirfoilTable::new("m", vec![short], true).unwrap_err());
+        assert!(msg.contains("0°..=90°"), "{msg}");
+
+        let mut lifting = half_polar(2e5, 18);
+        lifting.cl[18] = 0.1;
+        let msg = invalid_message(AirfoilTable::new("m", vec![lifting], true).unwrap_err());
+        assert!(msg.contains("cl = 0 at 180°"), "{msg}");
+    }
+
+    #[test]
+    fn rejects_unsorted_alpha() {
+        let mut p = full_polar(1e5, 36, 0.0);
+        p.alpha_rad.swap(10, 11);
+        let msg = invalid_message(AirfoilTable::new("u", vec![p], false).unwrap_err());
+        assert!(msg.contains("strictly increasing"), "{msg}");
+        assert!(msg.contains("α = -80°"), "{msg}");
+        assert!(msg.contains("Re = 100000"), "{msg}");
+    }
+
+    #[test]
+    fn rejects_negative_cd() {
+        let mut p = full_polar(1e5, 36, 0.0);
+        p.cd[5] = -0.01;
+        let msg = invalid_message(AirfoilTable::new("n", vec![p], false).unwrap_err());
+        assert!(msg.contains("cd at α = -130°"), "{msg}");
+        assert!(msg.contains("negative"), "{msg}");
+    }
+
+    #[test]
+    fn rejects_mismatched_seam() {
+        let mut p = full_polar(1e5, 36, 0.0);
+        p.cl[36] += 1e-3;
+        let msg = invalid_message(AirfoilTable::new("seam", vec![p], false).unwrap_err());
+        assert!(msg.contains("seam"), "{msg}");
+        assert!(msg.contains("cl"), "{msg}");
+    }
+
+    #[test]
+    fn rejects_other_bad_input() {
+        let err = |polars: Vec<PolarAtRe>| {
+            invalid_message(AirfoilTable::new("x", polars, false).unwrap_err())
+        };
+        assert!(err(vec![]).contains("no polars"));
+        let msg = err(vec![full_polar(1e5, 36, 0.0), full_polar(1e5, 36, 0.1)]);
+        assert!(msg.contains("twice"), "{msg}");
+        assert!(err(vec![full_polar(0.0, 36, 0.0)]).contains("> 0"));
+        assert!(err(vec![full_polar(f64::NAN, 36, 0.0)]).contains("> 0"));
+        let mut p = full_polar(1e5, 36, 0.0);
+        p.cm.clear();
+        assert!(err(vec![p]).contains("inconsistent lengths"));
+        let mut p = full_polar(1e5, 36, 0.0);
+        p.cl[3] = f64::NAN;
+        assert!(err(vec![p]).contains("not finite"));
+        let p = PolarAtRe {
+            reynolds: 1e5,
+            alpha_rad: vec![PI],
+            cl: vec![0.0],
+            cd: vec![0.0],
+            cm: vec![0.0],
+        };
+        assert!(err(vec![p]).contains("at least 2"));
+        // Error display names the table.
+        let e = AirfoilTable::new("naca", vec![], false).unwrap_err();
+        assert!(e.to_string().starts_with("naca: "));
+    }
+
+    #[test]
+    fn dense_and_sparse_grids() {
+        // Two-point table (seam only) and a grid denser than the buckets.
+        let two = PolarAtRe {
+            reynolds: 1e5,
+            alpha_rad: vec![-PI, PI],
+            cl: vec![0.0, 0.0],
+            cd: vec![1.0, 1.0],
+            cm: vec![0.0, 0.0],
+        };
+        let dense = full_polar(1e6, 20_000, 0.0);
+        let table = AirfoilTable::new("d", vec![two, dense.clone()], false).unwrap();
+        assert_eq!(table.coefficients(1.0, 1e5).cd, 1.0);
+        for i in (1..dense.alpha_rad.len()).step_by(7) {
+            assert_eq!(table.coefficients(dense.alpha_rad[i], 1e6).cl, dense.cl[i]);
+        }
+    }
+
+    /// Neighbouring grid values of `p` around `alpha` (α inside (−π, π)).
+    fn bracket(p: &PolarAtRe, alpha: f64) -> (f64, f64) {
+        let i = p
+            .alpha_rad
+            .windows(2)
+            .position(|w| w[0] <= alpha && alpha < w[1])
+            .unwrap_or(p.alpha_rad.len() - 2);
+        let (a, b) = (p.cl[i], p.cl[i + 1]);
+        (a.min(b), a.max(b))
+    }
+
+    proptest! {
+        #[test]
+        fn interpolated_cl_between_neighbours(
+            cl_lo in proptest::collection::vec(-2.0f64..2.0, 24),
+            cl_hi in proptest::collection::vec(-2.0f64..2.0, 24),
+            alpha in -PI..PI,
+            ln_re in (1e5f64).ln()..(1e6f64).ln(),
+        ) {
+            let make = |reynolds: f64, cl: &[f64]| {
+                let n = cl.len();
+                let mut p = full_polar(reynolds, n, 0.0);
+                p.cl[..n].copy_from_slice(cl);
+                p.cl[n] = cl[0];
+                p
+            };
+            let lo = make(1e5, &cl_lo);
+            let hi = make(1e6, &cl_hi);
+            let table = AirfoilTable::new("p", vec![lo.clone(), hi.clone()], false).unwrap();
+            let tol = 1e-12;
+
+            let (a, b) = bracket(&lo, alpha);
+            let c = table.coefficients(alpha, 1e5).cl;
+            prop_assert!(c >= a - tol && c <= b + tol, "{} not in [{}, {}]", c, a, b);
+
+            let (a2, b2) = bracket(&hi, alpha);
+            let c = table.coefficients(alpha, ln_re.exp()).cl;
+            prop_assert!(c >= a.min(a2) - tol && c <= b.max(b2) + tol);
+        }
+    }
+}

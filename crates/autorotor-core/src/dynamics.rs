@@ -1,0 +1,446 @@
+//! Equations of motion: per-blade flapping (equations.md §3) coupled to the
+//! rotor speed (§4) and the inflow state (§6), integrated in dimensional time.
+//!
+//! State vector (one entry per blade, each blade integrated individually):
+//! $x = (\psi,\ \Omega,\ v_i,\ \beta_1..\beta_b,\ \dot\beta_1..\dot\beta_b)$, with
+//! blade $n$ at $\psi_n = \psi + 2\pi(n-1)/b$.
+//!
+//! **F-full** (default), solved for $\ddot\beta$:
+//! $$I_h\ddot\beta = M_A - K(\beta)[\Omega^2\sin\beta + 2\Omega q\sin\psi\cos\beta]
+//!   + \dot q\cos\psi\,(I_h + eS_\beta\cos\beta)
+//!   - q^2\sin\beta\,(eS_\beta\cos^2\psi - I_h\cos\beta\sin^2\psi)
+//!   - S_\beta(-\mathbf f\cdot\hat n) + S_\beta l\,(q^2\cos\beta + \dot q\sin\beta\cos\psi)$$
+//! where the specific-force term generalises the paper's gravity term
+//! (§3, "Generalization"): with the pivot accelerating along the flight path at
+//! $\dot V$, $-\mathbf f\cdot\hat n = g(\cos\alpha_s\cos\beta + \sin\alpha_s\sin\beta\cos\psi)
+//! + \dot V(\cos\alpha_s\sin\beta\cos\psi - \sin\alpha_s\cos\beta)$; for constant V
+//! (the paper) it is exactly the gravity term of F-full.
+//!
+//! **F-simple** (the paper's Eq. 3): $I_h\ddot\beta = M_A - W d_{CM}
+//! - (I_h + eS_\beta)[\Omega^2\beta + 2\Omega q\sin\psi - \dot q\cos\psi]$.
+//!
+//! **R-full** (default):
+//! $$\Big[I_p - \sum_n (J(0)-J(\beta_n))\Big]\dot\Omega = \sum_n Q_n
+//!   + \sum_n 2\dot\beta_nK(\beta_n)[\Omega\sin\beta_n + q\sin\psi_n\cos\beta_n]
+//!   - q^2\sum_n J(\beta_n)\sin\psi_n\cos\psi_n
+//!   + \dot q\sum_n\sin\psi_n[I_h\sin\beta_n\cos\beta_n + eS_\beta\sin\beta_n + l(S_\beta\cos\beta_n + M_be)]
+//!   - (g\sin\alpha_s + \dot V\cos\alpha_s)\sum_n\sin\psi_n(M_be + S_\beta\cos\beta_n) + Q_{ext}$$
+//!
+//! **R-simple** (the paper's Eq. 4): $I_p\dot\Omega = \sum_n Q_n
+//! + 2\Omega(I_h + eS_\beta)\sum_n\beta_n\dot\beta_n + Q_{ext}$.
+//!
+//! **Fixed**: $\dot\Omega = 0$ (trim and oracle tests at constant rotor speed).
+//!
+//! Flap stops add their contact moment to $M_A$ ([`crate::rotor::FlapStops`]).
+
+use crate::aero::{blade_loads, AeroModel, BladeFlow, BladeLoads, Kinematics, Stations};
+use crate::atmosphere::Atmosphere;
+use crate::inflow::{pitt_peters_rate, DiskFlow, InflowModel};
+use crate::integrate::OdeSystem;
+use crate::rotor::Rotor;
+use crate::schedule::Schedule;
+use std::f64::consts::PI;
+
+/// Which flapping equation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FlapEquation {
+    /// (F-full), exact for a rigid blade on an offset hinge.
+    Full,
+    /// (F-simple), the paper's Eq. 3.
+    Simple,
+}
+
+/// Which rotor-speed equation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RotorSpeedEquation {
+    /// (R-full).
+    Full,
+    /// (R-simple), the paper's Eq. 4.
+    Simple,
+    /// Ω held constant.
+    Fixed,
+}
+
+/// Modelling options.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModelOptions {
+    pub flap_equation: FlapEquation,
+    pub rotor_speed_equation: RotorSpeedEquation,
+    pub inflow: InflowModel,
+    pub kinematics: Kinematics,
+    /// Gravitational acceleration, m/s² (standard gravity; 0 for vacuum tests).
+    pub gravity_m_s2: f64,
+}
+
+impl Default for ModelOptions {
+    fn default() -> Self {
+        ModelOptions {
+            flap_equation: FlapEquation::Full,
+            rotor_speed_equation: RotorSpeedEquation::Full,
+            inflow: InflowModel::PittPeters,
+            kinematics: Kinematics::Exact,
+            gravity_m_s2: crate::units::G0_M_S2,
+        }
+    }
+}
+
+/// Everything fixed during a run: rotor, aerodynamics, air, options, stations.
+#[derive(Clone, Debug)]
+pub struct RotorModel {
+    pub rotor: Rotor,
+    pub aero: AeroModel,
+    pub atmosphere: Atmosphere,
+    pub options: ModelOptions,
+    pub stations: Stations,
+}
+
+impl RotorModel {
+    /// Default quadrature: 24 Gauss points on $[x_c,B]$, 6 on $[B,1]$.
+    pub const DEFAULT_LIFT_POINTS: usize = 24;
+    pub const DEFAULT_TIP_POINTS: usize = 6;
+
+    pub fn new(rotor: Rotor, aero: AeroModel, atmosphere: Atmosphere, options: ModelOptions) -> Self {
+        let stations = Stations::new(&rotor, Self::DEFAULT_LIFT_POINTS, Self::DEFAULT_TIP_POINTS);
+        RotorModel {
+            rotor,
+            aero,
+            atmosphere,
+            options,
+            stations,
+        }
+    }
+
+    /// Replace the radial quadrature.
+    pub fn with_quadrature(mut self, n_lift: usize, n_tip: usize) -> Self {
+        self.stations = Stations::new(&self.rotor, n_lift, n_tip);
+        self
+    }
+
+    pub fn blades(&self) -> usize {
+        self.rotor.blades
+    }
+
+    /// Length of the state vector, 3 + 2b.
+    pub fn state_len(&self) -> usize {
+        3 + 2 * self.rotor.blades
+    }
+}
+
+/// Time-varying inputs (the manoeuvre), in SI units.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Maneuver {
+    /// Shaft angle of attack α_s(t), rad (positive aft tilt).
+    pub shaft_angle_rad: Schedule,
+    /// Airspeed V(t), m/s.
+    pub airspeed_m_s: Schedule,
+    /// Collective θ0(t), rad.
+    pub collective_rad: Schedule,
+    /// External shaft torque Q_ext(t), N·m (prerotator > 0, friction < 0).
+    pub external_torque_nm: Schedule,
+}
+
+impl Maneuver {
+    /// Constant inputs.
+    pub fn steady(shaft_angle_rad: f64, airspeed_m_s: f64, collective_rad: f64) -> Maneuver {
+        Maneuver {
+            shaft_angle_rad: Schedule::Constant(shaft_angle_rad),
+            airspeed_m_s: Schedule::Constant(airspeed_m_s),
+            collective_rad: Schedule::Constant(collective_rad),
+            external_torque_nm: Schedule::Constant(0.0),
+        }
+    }
+
+    /// Inputs at time t.
+    pub fn inputs(&self, t_s: f64) -> Inputs {
+        let a = self.shaft_angle_rad.sample(t_s);
+        let v = self.airspeed_m_s.sample(t_s);
+        Inputs {
+            shaft_angle_rad: a.value,
+            shaft_rate_rad_s: a.rate,
+            shaft_accel_rad_s2: a.accel,
+            airspeed_m_s: v.value,
+            airspeed_rate_m_s2: v.rate,
+            collective_rad: self.collective_rad.sample(t_s).value,
+            external_torque_nm: self.external_torque_nm.sample(t_s).value,
+        }
+    }
+}
+
+/// Inputs at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    pub shaft_angle_rad: f64,
+    /// q = dα_s/dt, rad/s.
+    pub shaft_rate_rad_s: f64,
+    /// q̇, rad/s².
+    pub shaft_accel_rad_s2: f64,
+    pub airspeed_m_s: f64,
+    /// V̇, m/s².
+    pub airspeed_rate_m_s2: f64,
+    pub collective_rad: f64,
+    pub external_torque_nm: f64,
+}
+
+/// Indices into the state vector.
+pub mod idx {
+    pub const PSI: usize = 0;
+    pub const OMEGA: usize = 1;
+    pub const INFLOW: usize = 2;
+    pub const BETA0: usize = 3;
+}
+
+/// Rotor loads and derived quantities at one instant.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Evaluation {
+    /// Sum over blades (flap moments summed are not meaningful; see `blades`).
+    pub total: BladeLoads,
+    /// Per-blade loads.
+    pub blades: Vec<BladeLoads>,
+    /// Glauert residual $v_iV' - T/(2\rho A)$, m²/s².
+    pub glauert_residual_m2_s2: f64,
+    pub disk_flow: DiskFlow,
+}
+
+/// The coupled ODE system for one run.
+pub struct RotorSystem<'a> {
+    pub model: &'a RotorModel,
+    pub maneuver: &'a Maneuver,
+    /// Hold Ω constant regardless of the chosen rotor-speed equation.
+    pub hold_rotor_speed: bool,
+    /// Evaluate the manoeuvre at this time instead of t (settling phase).
+    pub freeze_inputs_at_s: Option<f64>,
+    /// Precomputed constants.
+    s_beta_kg_m: f64,
+    blade_spacing_rad: f64,
+}
+
+impl<'a> RotorSystem<'a> {
+    pub fn new(model: &'a RotorModel, maneuver: &'a Maneuver) -> Self {
+        RotorSystem {
+            model,
+            maneuver,
+            hold_rotor_speed: false,
+            freeze_inputs_at_s: None,
+            s_beta_kg_m: model.rotor.first_moment_kg_m(),
+            blade_spacing_rad: 2.0 * PI / model.rotor.blades as f64,
+        }
+    }
+
+    /// Inputs the system sees at time t.
+    #[inline]
+    pub fn inputs(&self, t_s: f64) -> Inputs {
+        self.maneuver.inputs(self.freeze_inputs_at_s.unwrap_or(t_s))
+    }
+
+    /// Azimuth of blade n (0-based).
+    #[inline]
+    pub fn blade_azimuth_rad(&self, psi_rad: f64, n: usize) -> f64 {
+        psi_rad + self.blade_spacing_rad * n as f64
+    }
+
+    /// Disk flow for the momentum theory (§6).
+    #[inline]
+    pub fn disk_flow(&self, u: &Inputs) -> DiskFlow {
+        let (sa, ca) = u.shaft_angle_rad.sin_cos();
+        DiskFlow {
+            in_plane_m_s: u.airspeed_m_s * ca - self.model.rotor.pivot_distance_m * u.shaft_rate_rad_s,
+            axial_up_m_s: u.airspeed_m_s * sa,
+        }
+    }
+
+    #[inline]
+    fn blade_flow(&self, u: &Inputs, omega: f64, v_i: f64) -> BladeFlow {
+        let (sa, ca) = u.shaft_angle_rad.sin_cos();
+        BladeFlow {
+            omega_rad_s: omega,
+            in_plane_m_s: u.airspeed_m_s * ca,
+            upflow_m_s: u.airspeed_m_s * sa - v_i,
+            shaft_rate_rad_s: u.shaft_rate_rad_s,
+            collective_rad: u.collective_rad,
+            density_kg_m3: self.model.atmosphere.density_kg_m3,
+            kinematic_viscosity_m2_s: self.model.atmosphere.kinematic_viscosity_m2_s,
+        }
+    }
+
+    /// Induced velocity the aerodynamics uses for a state.
+    #[inline]
+    fn induced_velocity(&self, x: &[f64]) -> f64 {
+        match self.model.options.inflow {
+            InflowModel::Prescribed { induced_velocity_m_s } => induced_velocity_m_s,
+            _ => x[idx::INFLOW],
+        }
+    }
+
+    /// Loads on every blade and the Glauert residual at (t, x).
+    pub fn evaluate(&self, t_s: f64, x: &[f64]) -> Evaluation {
+        let u = self.inputs(t_s);
+        let m = self.model;
+        let v_i = self.induced_velocity(x);
+        let flow = self.blade_flow(&u, x[idx::OMEGA], v_i);
+        let b = m.rotor.blades;
+        let mut total = BladeLoads::default();
+        let mut blades = Vec::with_capacity(b);
+        for n in 0..b {
+            let loads = blade_loads(
+                &m.rotor,
+                &m.stations,
+                &m.aero,
+                m.options.kinematics,
+                &flow,
+                self.blade_azimuth_rad(x[idx::PSI], n),
+                x[idx::BETA0 + n],
+                x[idx::BETA0 + b + n],
+            );
+            total.add(&loads);
+            blades.push(loads);
+        }
+        let disk = self.disk_flow(&u);
+        let glauert = disk.glauert_residual(v_i, self.thrust_per_2rho_a(total.thrust_n));
+        Evaluation {
+            total,
+            blades,
+            glauert_residual_m2_s2: glauert,
+            disk_flow: disk,
+        }
+    }
+
+    /// $T/(2\rho A)$, m²/s²; zero in vacuum.
+    #[inline]
+    pub fn thrust_per_2rho_a(&self, thrust_n: f64) -> f64 {
+        let rho = self.model.atmosphere.density_kg_m3;
+        if rho > 0.0 {
+            thrust_n / (2.0 * rho * self.model.rotor.disk_area_m2())
+        } else {
+            0.0
+        }
+    }
+
+    /// Flap acceleration of one blade from (F-full) or (F-simple).
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn flap_acceleration(
+        &self,
+        u: &Inputs,
+        omega: f64,
+        psi: f64,
+        beta: f64,
+        beta_dot: f64,
+        aero_moment_nm: f64,
+    ) -> f64 {
+        let r = &self.model.rotor;
+        let ih = r.flap_inertia_kg_m2;
+        let es = r.hinge_offset_m * self.s_beta_kg_m;
+        let g = self.model.options.gravity_m_s2;
+        let (q, qd) = (u.shaft_rate_rad_s, u.shaft_accel_rad_s2);
+        let stop = r.flap_stops.map_or(0.0, |s| s.moment_nm(beta, beta_dot));
+        let (sp, cp) = psi.sin_cos();
+        let m_total = aero_moment_nm + stop;
+        match self.model.options.flap_equation {
+            FlapEquation::Full => {
+                let (sb, cb) = beta.sin_cos();
+                let (sa, ca) = u.shaft_angle_rad.sin_cos();
+                let k = ih * cb + es;
+                let specific_force = g * (ca * cb + sa * sb * cp) + u.airspeed_rate_m_s2 * (ca * sb * cp - sa * cb);
+                let rhs = m_total - k * (omega * omega * sb + 2.0 * omega * q * sp * cb)
+                    + qd * cp * (ih + es * cb)
+                    - q * q * sb * (es * cp * cp - ih * cb * sp * sp)
+                    - self.s_beta_kg_m * specific_force
+                    + self.s_beta_kg_m * r.pivot_distance_m * (q * q * cb + qd * sb * cp);
+                rhs / ih
+            }
+            FlapEquation::Simple => {
+                let rhs = m_total
+                    - self.s_beta_kg_m * g
+                    - (ih + es) * (omega * omega * beta + 2.0 * omega * q * sp - qd * cp);
+                rhs / ih
+            }
+        }
+    }
+
+    /// Rotor acceleration from (R-full) or (R-simple).
+    #[inline]
+    fn rotor_acceleration(&self, u: &Inputs, x: &[f64], aero_torque_nm: f64) -> f64 {
+        if self.hold_rotor_speed {
+            return 0.0;
+        }
+        let r = &self.model.rotor;
+        let b = r.blades;
+        let omega = x[idx::OMEGA];
+        let ih = r.flap_inertia_kg_m2;
+        let s = self.s_beta_kg_m;
+        let e = r.hinge_offset_m;
+        let es = e * s;
+        let (q, qd) = (u.shaft_rate_rad_s, u.shaft_accel_rad_s2);
+        match self.model.options.rotor_speed_equation {
+            RotorSpeedEquation::Fixed => 0.0,
+            RotorSpeedEquation::Simple => {
+                let mut coriolis = 0.0;
+                for n in 0..b {
+                    coriolis += x[idx::BETA0 + n] * x[idx::BETA0 + b + n];
+                }
+                (aero_torque_nm + 2.0 * omega * (ih + es) * coriolis + u.external_torque_nm)
+                    / r.polar_inertia_kg_m2
+            }
+            RotorSpeedEquation::Full => {
+                let g = self.model.options.gravity_m_s2;
+                let (sa, ca) = u.shaft_angle_rad.sin_cos();
+                let along_disk = g * sa + u.airspeed_rate_m_s2 * ca;
+                let j0 = r.blade_polar_inertia_kg_m2(0.0);
+                let mb_e = r.blade_mass_kg * e;
+                let mut inertia = r.polar_inertia_kg_m2;
+                let mut rhs = aero_torque_nm + u.external_torque_nm;
+                for n in 0..b {
+                    let beta = x[idx::BETA0 + n];
+                    let beta_dot = x[idx::BETA0 + b + n];
+                    let (sp, cp) = self.blade_azimuth_rad(x[idx::PSI], n).sin_cos();
+                    let (sb, cb) = beta.sin_cos();
+                    let j = r.blade_mass_kg * e * e + 2.0 * es * cb + ih * cb * cb;
+                    inertia -= j0 - j;
+                    let k = ih * cb + es;
+                    rhs += 2.0 * beta_dot * k * (omega * sb + q * sp * cb);
+                    rhs -= q * q * j * sp * cp;
+                    rhs += qd * sp * (ih * sb * cb + es * sb + r.pivot_distance_m * (s * cb + mb_e));
+                    rhs -= along_disk * sp * (mb_e + s * cb);
+                }
+                rhs / inertia
+            }
+        }
+    }
+}
+
+impl OdeSystem for RotorSystem<'_> {
+    fn dim(&self) -> usize {
+        self.model.state_len()
+    }
+
+    /// $\dot x = f(t, x)$: ψ̇ = Ω, Ω̇ from (R-*), v̇_i from the inflow model,
+    /// β̇_n, β̈_n from (F-*).
+    fn rhs(&self, t_s: f64, x: &[f64], dx: &mut [f64]) {
+        let m = self.model;
+        let b = m.rotor.blades;
+        let u = self.inputs(t_s);
+        let omega = x[idx::OMEGA];
+        let v_i = self.induced_velocity(x);
+        let flow = self.blade_flow(&u, omega, v_i);
+        let mut torque = 0.0;
+        let mut thrust = 0.0;
+        for n in 0..b {
+            let psi_n = self.blade_azimuth_rad(x[idx::PSI], n);
+            let beta = x[idx::BETA0 + n];
+            let beta_dot = x[idx::BETA0 + b + n];
+            let loads = blade_loads(&m.rotor, &m.stations, &m.aero, m.options.kinematics, &flow, psi_n, beta, beta_dot);
+            torque += loads.torque_nm;
+            thrust += loads.thrust_n;
+            dx[idx::BETA0 + n] = beta_dot;
+            dx[idx::BETA0 + b + n] = self.flap_acceleration(&u, omega, psi_n, beta, beta_dot, loads.flap_moment_nm);
+        }
+        dx[idx::PSI] = omega;
+        dx[idx::OMEGA] = self.rotor_acceleration(&u, x, torque);
+        dx[idx::INFLOW] = match m.options.inflow {
+            InflowModel::PittPeters if m.atmosphere.density_kg_m3 > 0.0 => {
+                pitt_peters_rate(&self.disk_flow(&u), v_i, self.thrust_per_2rho_a(thrust), m.rotor.radius_m)
+            }
+            _ => 0.0,
+        };
+    }
+}

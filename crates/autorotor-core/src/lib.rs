@@ -1,0 +1,37 @@
+//! # autorotor-core
+//!
+//! Physics and numerics of an autorotating (gyroplane) rotor after Niemi &
+//! Gowda, *Gyroplane Rotor Aerodynamics Revisited*, AIAA 2011-1191, with the
+//! equations rebuilt in `shared/design/equations.md`: rigid blades on offset
+//! flapping hinges, each blade's flapping coupled to the rotor speed,
+//! blade-element aerodynamics from 360° section data with tip loss, uniform
+//! Glauert inflow, and a shaft pitched in time.
+//!
+//! SI units inside; names carry their unit (`radius_m`, `omega_rad_s`).
+//!
+//! Modules, one concept each:
+//! - [`units`], [`atmosphere`]: conversions, ISA.
+//! - [`airfoil`]: section data (tables, parametric), CSV loading.
+//! - [`rotor`]: geometry and mass properties; [`presets`]: the paper's rotors.
+//! - [`quadrature`]: Gauss–Legendre; [`aero`]: blade-element loads (§5).
+//! - [`inflow`]: Glauert / Pitt–Peters (§6).
+//! - [`dynamics`]: flapping (§3) + rotor speed (§4) as an ODE system.
+//! - [`integrate`]: RK4; [`roots`]: Brent; [`schedule`]: manoeuvre inputs.
+//! - [`simulate`]: the time-domain driver; [`harmonics`]: flap harmonics.
+//! - [`oracle`]: closed-form reference results (§10) for tests and users.
+
+pub mod aero;
+pub mod airfoil;
+pub mod atmosphere;
+pub mod dynamics;
+pub mod harmonics;
+pub mod inflow;
+pub mod integrate;
+pub mod oracle;
+pub mod presets;
+pub mod quadrature;
+pub mod roots;
+pub mod rotor;
+pub mod schedule;
+pub mod simulate;
+pub mod units;

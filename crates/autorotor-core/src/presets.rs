@@ -1,0 +1,198 @@
+//! The paper's three rotors (Niemi & Gowda Tables 2, 4, 5) in SI, following
+//! equations.md §11, with the flags noted there:
+//!
+//! - **3 ft model** (Table 2): the flap inertia's unit "slug-ft" is read as
+//!   slug·ft² (dimensions and Lock number). The polar inertia is **not given**:
+//!   we take the blades' own $bJ(0)$ plus 10 % for the hub (the 6 ft rotor's hub
+//!   share). Flap stops at ±30° (the paper mentions 30° stops).
+//! - **6 ft Lock & Townend model** (Table 4): $I_h$ is 8.5 % below the
+//!   uniform-blade value from $Wd_{CM}$ (root fittings or estimates); all inputs
+//!   taken as tabulated.
+//! - **30 ft prototype** (Table 5): self-consistent.
+//!
+//! Blade masses follow the uniform-blade relation $M_b = 3I_h/L_b^2$ (they enter
+//! only the small $M_be^2$ and $lM_be$ terms). Sections are parametric
+//! placeholders until the shipped polars land (see each preset's note).
+
+use crate::airfoil::ParametricAirfoil;
+use crate::rotor::{FlapStops, Rotation, Rotor};
+use crate::units::{deg_to_rad, KG_M2_PER_SLUG_FT2, M_PER_FT, M_PER_IN, NM_PER_FT_LBF};
+
+/// A named rotor of the paper.
+#[derive(Clone, Debug)]
+pub struct Preset {
+    pub name: &'static str,
+    pub title: &'static str,
+    pub source: &'static str,
+    pub rotor: Rotor,
+    pub section: ParametricAirfoil,
+    pub section_note: &'static str,
+    /// The paper's collective for this rotor, rad.
+    pub collective_rad: f64,
+    /// Operating point in the paper, in words.
+    pub operating_point: &'static str,
+}
+
+fn rotor(
+    blades: usize,
+    radius_m: f64,
+    chord_m: f64,
+    root_cutout_m: f64,
+    hinge_offset_m: f64,
+    blade_weight_moment_nm: f64,
+    flap_inertia_kg_m2: f64,
+    polar_inertia_kg_m2: Option<f64>,
+) -> Rotor {
+    let blade_mass_kg = Rotor::uniform_blade_mass_kg(flap_inertia_kg_m2, radius_m - hinge_offset_m);
+    let mut r = Rotor {
+        blades,
+        radius_m,
+        chord_m,
+        root_cutout_m,
+        hinge_offset_m,
+        twist_rad: 0.0,
+        tip_loss: 0.97,
+        flap_inertia_kg_m2,
+        blade_weight_moment_nm,
+        blade_mass_kg,
+        polar_inertia_kg_m2: 0.0,
+        pivot_distance_m: 0.0,
+        flap_stops: None,
+        rotation: Rotation::CounterClockwise,
+    };
+    r.polar_inertia_kg_m2 = polar_inertia_kg_m2
+        .unwrap_or_else(|| 1.10 * blades as f64 * r.blade_polar_inertia_kg_m2(0.0));
+    r
+}
+
+/// All presets, in the paper's order.
+pub fn all() -> Vec<Preset> {
+    let model_3ft = {
+        let mut r = rotor(
+            3,
+            18.12 * M_PER_IN,
+            1.96 * M_PER_IN,
+            3.31 * M_PER_IN,
+            1.00 * M_PER_IN,
+            0.222 * NM_PER_FT_LBF,
+            0.00588 * KG_M2_PER_SLUG_FT2,
+            None,
+        );
+        let i_h = r.flap_inertia_kg_m2;
+        r.flap_stops = Some(FlapStops {
+            up_rad: deg_to_rad(30.0),
+            down_rad: deg_to_rad(-30.0),
+            // Contact frequency about 8× a 1200 rpm rotor speed, damping ratio 0.5.
+            stiffness_nm_rad: i_h * (8.0 * 125.7f64).powi(2),
+            damping_nm_s_rad: 2.0 * 0.5 * i_h * 8.0 * 125.7,
+        });
+        Preset {
+            name: "model-3ft",
+            title: "3 ft diameter wind-tunnel model, UMass Lowell (Table 2)",
+            source: "Niemi & Gowda 2011, Table 2; equations.md §11",
+            rotor: r,
+            section: ParametricAirfoil {
+                lift_slope_per_rad: 5.73,
+                stall_rad: deg_to_rad(11.0),
+                cd0: 0.016,
+                cd1_per_rad: 0.0,
+                cd2_per_rad2: 0.4,
+                cd90: 2.0,
+            },
+            section_note: "NACA 0012 at Re 1-3e5: parametric placeholder with the paper's cd0,min = 0.016",
+            collective_rad: deg_to_rad(0.0),
+            operating_point: "V = 60 ft/s (18.3 m/s), theta0 = 0-2 deg, shaft angle 6.8-24 deg, up to 2500 rpm",
+        }
+    };
+    let model_6ft = Preset {
+        name: "lock-townend-6ft",
+        title: "6 ft diameter Lock & Townend model, R&M 1154 (Table 4)",
+        source: "Niemi & Gowda 2011, Table 4; equations.md §11",
+        rotor: rotor(
+            4,
+            3.0 * M_PER_FT,
+            5.36 * M_PER_IN,
+            6.0 * M_PER_IN,
+            2.0 * M_PER_IN,
+            2.18 * NM_PER_FT_LBF,
+            0.118 * KG_M2_PER_SLUG_FT2,
+            Some(0.63 * KG_M2_PER_SLUG_FT2),
+        ),
+        section: ParametricAirfoil {
+            lift_slope_per_rad: 5.73,
+            stall_rad: deg_to_rad(12.0),
+            cd0: 0.012,
+            cd1_per_rad: 0.0,
+            cd2_per_rad2: 0.4,
+            cd90: 2.0,
+        },
+        section_note: "Goettingen 429 (mod.): symmetric parametric placeholder, cd0 = 0.012 (equations.md §12)",
+        collective_rad: deg_to_rad(3.0),
+        operating_point: "V = 32 ft/s (9.75 m/s), shaft angle 17.5 deg, theta0 = 3 deg, from 76 rad/s",
+    };
+    let prototype_30ft = Preset {
+        name: "prototype-30ft",
+        title: "30 ft diameter representative full-scale gyroplane rotor (Table 5)",
+        source: "Niemi & Gowda 2011, Table 5; equations.md §11",
+        rotor: rotor(
+            3,
+            15.0 * M_PER_FT,
+            9.0 * M_PER_IN,
+            1.0 * M_PER_FT,
+            0.3 * M_PER_FT,
+            294.0 * NM_PER_FT_LBF,
+            90.0 * KG_M2_PER_SLUG_FT2,
+            Some(300.0 * KG_M2_PER_SLUG_FT2),
+        ),
+        section: ParametricAirfoil::default(),
+        section_note: "NACA 0015-like parametric section of equations.md §12 (cd = 0.0087 - 0.0216|a| + 0.4a^2)",
+        collective_rad: deg_to_rad(6.0),
+        operating_point: "380 rpm, mu = 0.2, CT = 0.005, shaft angle 4 deg (V = 36.5 m/s)",
+    };
+    vec![model_3ft, model_6ft, prototype_30ft]
+}
+
+/// Find a preset by name.
+pub fn find(name: &str) -> Option<Preset> {
+    all().into_iter().find(|p| p.name == name)
+}
+
+/// Preset names.
+pub fn names() -> Vec<&'static str> {
+    all().iter().map(|p| p.name).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::atmosphere::Atmosphere;
+
+    /// equations.md §11 table values (its stated precision).
+    #[test]
+    fn presets_match_equations_md_section_11() {
+        let rho = Atmosphere::sea_level().density_kg_m3;
+        let p3 = find("model-3ft").unwrap().rotor;
+        assert!((p3.radius_m - 0.4602).abs() < 1e-4);
+        assert!((p3.flap_inertia_kg_m2 - 0.00797).abs() < 1e-5);
+        assert!((p3.blade_weight_moment_nm - 0.3010).abs() < 1e-4);
+        assert!((p3.lock_number(rho, 5.73) - 1.97).abs() < 0.01);
+        assert!((p3.kappa() - 0.0978).abs() < 5e-4);
+        assert!((p3.blades as f64 * p3.blade_polar_inertia_kg_m2(0.0) - 0.0289).abs() < 5e-4);
+        let p6 = find("lock-townend-6ft").unwrap().rotor;
+        assert!((p6.polar_inertia_kg_m2 - 0.854).abs() < 1e-3);
+        assert!((p6.lock_number(rho, 5.73) - 4.18).abs() < 0.01);
+        assert!((p6.kappa() - 0.0957).abs() < 5e-4);
+        assert!((p6.blades as f64 * p6.blade_polar_inertia_kg_m2(0.0) - 0.770).abs() < 2e-3);
+        let p30 = find("prototype-30ft").unwrap().rotor;
+        assert!((p30.flap_inertia_kg_m2 - 122.0).abs() < 0.1);
+        assert!((p30.polar_inertia_kg_m2 - 406.7).abs() < 0.1);
+        assert!((p30.lock_number(rho, 5.73) - 5.75).abs() < 0.01);
+        assert!((p30.solidity() - 0.0477).abs() < 1e-4);
+        assert!((p30.kappa() - 0.0305).abs() < 2e-4);
+        assert!((p30.blades as f64 * p30.blade_polar_inertia_kg_m2(0.0) - 388.8).abs() < 0.5);
+        assert!((p30.blade_mass_kg - 18.23).abs() < 0.02);
+        for p in all() {
+            assert!(p.rotor.hub_polar_inertia_kg_m2() >= 0.0, "{}", p.name);
+        }
+    }
+}

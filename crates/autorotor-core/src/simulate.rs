@@ -1,0 +1,454 @@
+//! Time-domain simulation driver (equations.md §7–§8).
+//!
+//! Dimensional time, fixed-step RK4 with $\Delta t = \Delta\psi/\max(|\Omega|,\Omega_{min})$,
+//! capped at `max_step_s`, so the rotor may slow down, stop and reverse
+//! (no singularity at Ω = 0). The last step is shortened to end exactly at the
+//! requested duration.
+//!
+//! Optional **settling**: before t = 0 the rotor runs `settle_revs` revolutions
+//! at the initial rotor speed held fixed and the inputs frozen at their t = 0
+//! values, so the flapping and the inflow start from their periodic state.
+
+use crate::dynamics::{idx, Evaluation, Inputs, Maneuver, RotorModel, RotorSystem};
+use crate::inflow::{solve_glauert, InflowModel};
+use crate::integrate::{OdeSystem, Rk4};
+use crate::roots::{brent, RootError};
+use crate::units::wrap_two_pi;
+use std::f64::consts::PI;
+
+/// Step control and output options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimulationSpec {
+    /// Simulated time after settling, s.
+    pub duration_s: f64,
+    /// Azimuth step Δψ, rad (default 1°).
+    pub step_rad: f64,
+    /// Ω_min in Δt = Δψ/max(|Ω|, Ω_min), rad/s.
+    pub min_rotor_speed_rad_s: f64,
+    /// Upper bound on Δt, s.
+    pub max_step_s: f64,
+    /// Record every n-th step (the first and last are always recorded).
+    pub output_every_steps: usize,
+    /// Revolutions at fixed Ω and frozen inputs before t = 0.
+    pub settle_revs: usize,
+}
+
+impl SimulationSpec {
+    /// Defaults for a rotor starting at `omega0_rad_s`: Δψ = 1°, Ω_min = a quarter
+    /// of the initial speed (at least 1 rad/s), Δt ≤ Δψ/Ω_min.
+    pub fn for_rotor_speed(duration_s: f64, omega0_rad_s: f64) -> SimulationSpec {
+        let step_rad = PI / 180.0;
+        let min_rotor_speed_rad_s = (0.25 * omega0_rad_s.abs()).max(1.0);
+        SimulationSpec {
+            duration_s,
+            step_rad,
+            min_rotor_speed_rad_s,
+            max_step_s: step_rad / min_rotor_speed_rad_s,
+            output_every_steps: 1,
+            settle_revs: 0,
+        }
+    }
+
+    /// Time step at rotor speed Ω.
+    #[inline]
+    pub fn time_step_s(&self, omega_rad_s: f64) -> f64 {
+        (self.step_rad / omega_rad_s.abs().max(self.min_rotor_speed_rad_s)).min(self.max_step_s)
+    }
+}
+
+/// Initial state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InitialConditions {
+    pub rotor_speed_rad_s: f64,
+    /// Azimuth of blade 1, rad.
+    pub azimuth_rad: f64,
+    /// Flap angle per blade, rad.
+    pub flap_rad: Vec<f64>,
+    /// Flap rate per blade, rad/s.
+    pub flap_rate_rad_s: Vec<f64>,
+    /// Induced velocity, m/s; `None` = solve Glauert at the initial state.
+    pub induced_velocity_m_s: Option<f64>,
+}
+
+impl InitialConditions {
+    /// All blades at the same flap angle, at rest in flap.
+    pub fn uniform(blades: usize, rotor_speed_rad_s: f64, flap_rad: f64) -> Self {
+        InitialConditions {
+            rotor_speed_rad_s,
+            azimuth_rad: 0.0,
+            flap_rad: vec![flap_rad; blades],
+            flap_rate_rad_s: vec![0.0; blades],
+            induced_velocity_m_s: None,
+        }
+    }
+}
+
+/// One recorded instant.
+pub struct Record<'a> {
+    pub t_s: f64,
+    pub state: &'a [f64],
+    pub inputs: Inputs,
+    pub evaluation: &'a Evaluation,
+}
+
+/// A blade passing a reference azimuth (0° downwind, 180° upwind).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AzimuthCrossing {
+    pub t_s: f64,
+    /// 0-based blade index.
+    pub blade: usize,
+    /// 0 or π, rad.
+    pub azimuth_rad: f64,
+    /// Flap angle there (cubic Hermite interpolation within the step), rad.
+    pub flap_rad: f64,
+}
+
+/// Receives the simulation output as it is produced.
+pub trait Recorder {
+    fn record(&mut self, record: &Record);
+    fn crossing(&mut self, _crossing: &AzimuthCrossing) {}
+}
+
+/// A recorder that keeps nothing.
+pub struct NullRecorder;
+impl Recorder for NullRecorder {
+    fn record(&mut self, _record: &Record) {}
+}
+
+/// An extreme value and when it happened.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Extreme {
+    pub value: f64,
+    pub t_s: f64,
+}
+
+/// What a run produced, apart from the recorded history.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Summary {
+    pub steps: usize,
+    pub final_time_s: f64,
+    pub rotor_speed_min: Extreme,
+    pub rotor_speed_max: Extreme,
+    /// Per blade.
+    pub flap_min: Vec<Extreme>,
+    pub flap_max: Vec<Extreme>,
+    /// Whether any blade went beyond a flap stop.
+    pub stop_contact: bool,
+    pub final_state: Vec<f64>,
+    /// Rotor speed at t = 0 after settling, rad/s.
+    pub initial_state: Vec<f64>,
+}
+
+/// Why a run failed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SimulationError {
+    #[error("the state became non-finite at t = {t_s} s ({what}); the last finite rotor speed was {last_omega_rad_s} rad/s")]
+    NonFinite {
+        t_s: f64,
+        what: String,
+        last_omega_rad_s: f64,
+    },
+    #[error("the induced-velocity (Glauert) solve failed at t = {t_s} s: {source}")]
+    Inflow {
+        t_s: f64,
+        #[source]
+        source: RootError,
+    },
+    #[error("initial conditions: {0}")]
+    Initial(String),
+}
+
+/// Quasi-static inflow: thrust averaged over the last 1/b revolution.
+struct ThrustWindow {
+    values: Vec<f64>,
+    next: usize,
+    filled: usize,
+}
+
+impl ThrustWindow {
+    fn new(len: usize, initial: f64) -> Self {
+        ThrustWindow {
+            values: vec![initial; len.max(1)],
+            next: 0,
+            filled: len.max(1),
+        }
+    }
+    fn push(&mut self, v: f64) {
+        self.values[self.next] = v;
+        self.next = (self.next + 1) % self.values.len();
+        self.filled = (self.filled + 1).min(self.values.len());
+    }
+    fn mean(&self) -> f64 {
+        self.values.iter().sum::<f64>() / self.filled as f64
+    }
+}
+
+/// Name of state component i, for messages and CSV headers.
+pub fn state_name(blades: usize, i: usize) -> String {
+    match i {
+        idx::PSI => "azimuth".into(),
+        idx::OMEGA => "rotor speed".into(),
+        idx::INFLOW => "induced velocity".into(),
+        _ if i < idx::BETA0 + blades => format!("flap angle of blade {}", i - idx::BETA0 + 1),
+        _ => format!("flap rate of blade {}", i - idx::BETA0 - blades + 1),
+    }
+}
+
+/// Build the initial state vector, solving for a consistent induced velocity
+/// when none is given (Glauert with the instantaneous thrust, a 1-D root).
+pub fn initial_state(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    init: &InitialConditions,
+) -> Result<Vec<f64>, SimulationError> {
+    let b = model.blades();
+    if init.flap_rad.len() != b || init.flap_rate_rad_s.len() != b {
+        return Err(SimulationError::Initial(format!(
+            "{} flap angles and {} flap rates given for {} blades",
+            init.flap_rad.len(),
+            init.flap_rate_rad_s.len(),
+            b
+        )));
+    }
+    let mut x = vec![0.0; model.state_len()];
+    x[idx::PSI] = init.azimuth_rad;
+    x[idx::OMEGA] = init.rotor_speed_rad_s;
+    x[idx::BETA0..idx::BETA0 + b].copy_from_slice(&init.flap_rad);
+    x[idx::BETA0 + b..].copy_from_slice(&init.flap_rate_rad_s);
+    x[idx::INFLOW] = match (model.options.inflow, init.induced_velocity_m_s) {
+        (InflowModel::Prescribed { induced_velocity_m_s }, _) => induced_velocity_m_s,
+        (_, Some(v)) => v,
+        (_, None) => consistent_induced_velocity(model, maneuver, &x, 0.0)?,
+    };
+    Ok(x)
+}
+
+/// The $v_i$ that satisfies Glauert with the blade-element thrust it produces
+/// at state x (blade flap state as given).
+fn consistent_induced_velocity(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    x: &[f64],
+    t_s: f64,
+) -> Result<f64, SimulationError> {
+    if model.atmosphere.density_kg_m3 <= 0.0 {
+        return Ok(0.0);
+    }
+    let sys = RotorSystem::new(model, maneuver);
+    let mut trial = x.to_vec();
+    let mut residual = |v: f64| {
+        trial[idx::INFLOW] = v;
+        sys.evaluate(t_s, &trial).glauert_residual_m2_s2
+    };
+    let u = sys.inputs(t_s);
+    let scale = u.airspeed_m_s.abs() + (x[idx::OMEGA] * model.rotor.radius_m).abs() + 1.0;
+    let (mut lo, mut hi) = (-0.05 * scale, 0.05 * scale);
+    let mut expansions = 0;
+    while residual(lo) > 0.0 || residual(hi) < 0.0 {
+        lo *= 2.0;
+        hi *= 2.0;
+        expansions += 1;
+        if expansions > 20 {
+            return Err(SimulationError::Initial(
+                "no induced velocity satisfies Glauert at the initial state; give initial.induced_velocity_m_s"
+                    .into(),
+            ));
+        }
+    }
+    brent(residual, lo, hi, 1e-12 * scale, 200)
+        .map(|r| r.x)
+        .map_err(|source| SimulationError::Inflow { t_s, source })
+}
+
+/// Run a simulation, streaming records to `recorder`.
+pub fn simulate(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    init: &InitialConditions,
+    spec: &SimulationSpec,
+    recorder: &mut dyn Recorder,
+) -> Result<Summary, SimulationError> {
+    let b = model.blades();
+    let mut x = initial_state(model, maneuver, init)?;
+    let mut sys = RotorSystem::new(model, maneuver);
+    let mut rk = Rk4::new(sys.dim());
+    let window_len = (2.0 * PI / (b as f64 * spec.step_rad)).round() as usize;
+
+    // Settling at fixed Ω with the inputs frozen at t = 0.
+    if spec.settle_revs > 0 {
+        sys.hold_rotor_speed = true;
+        sys.freeze_inputs_at_s = Some(0.0);
+        let h = spec.time_step_s(x[idx::OMEGA]);
+        let n = (spec.settle_revs as f64 * 2.0 * PI / (x[idx::OMEGA].abs() * h).max(1e-300)).round() as usize;
+        let mut window = ThrustWindow::new(window_len, sys.evaluate(0.0, &x).total.thrust_n);
+        for k in 0..n {
+            rk.step(&sys, k as f64 * h, h, &mut x);
+            update_quasi_static(&sys, 0.0, &mut x, &mut window)?;
+            check_finite(&x, 0.0, b)?;
+        }
+        x[idx::PSI] = wrap_two_pi(x[idx::PSI]);
+        sys.hold_rotor_speed = false;
+        sys.freeze_inputs_at_s = None;
+    }
+
+    let initial_state = x.clone();
+    let mut t = 0.0;
+    let mut eval = sys.evaluate(t, &x);
+    recorder.record(&Record {
+        t_s: t,
+        state: &x,
+        inputs: sys.inputs(t),
+        evaluation: &eval,
+    });
+    let mut summary = Summary {
+        steps: 0,
+        final_time_s: 0.0,
+        rotor_speed_min: Extreme { value: x[idx::OMEGA], t_s: 0.0 },
+        rotor_speed_max: Extreme { value: x[idx::OMEGA], t_s: 0.0 },
+        flap_min: (0..b).map(|n| Extreme { value: x[idx::BETA0 + n], t_s: 0.0 }).collect(),
+        flap_max: (0..b).map(|n| Extreme { value: x[idx::BETA0 + n], t_s: 0.0 }).collect(),
+        stop_contact: false,
+        final_state: vec![],
+        initial_state,
+    };
+    let mut window = ThrustWindow::new(window_len, eval.total.thrust_n);
+    let mut prev = x.clone();
+    let mut prev_dx = vec![0.0; x.len()];
+    let mut dx = vec![0.0; x.len()];
+    sys.rhs(t, &x, &mut prev_dx);
+    let end = spec.duration_s;
+    let mut step = 0usize;
+    while t < end * (1.0 - 1e-14) {
+        let mut h = spec.time_step_s(x[idx::OMEGA]);
+        if t + h > end * (1.0 - 1e-12) {
+            h = end - t;
+        }
+        prev.copy_from_slice(&x);
+        rk.step(&sys, t, h, &mut x);
+        let t_new = if t + h >= end * (1.0 - 1e-12) { end } else { t + h };
+        update_quasi_static(&sys, t_new, &mut x, &mut window)?;
+        check_finite(&x, t_new, b)?;
+        step += 1;
+        sys.rhs(t_new, &x, &mut dx);
+        report_crossings(&sys, t, h, &prev, &prev_dx, &x, &dx, recorder);
+        prev_dx.copy_from_slice(&dx);
+        t = t_new;
+        track_extremes(&mut summary, model, t, &x);
+        if step % spec.output_every_steps.max(1) == 0 || t >= end {
+            eval = sys.evaluate(t, &x);
+            recorder.record(&Record {
+                t_s: t,
+                state: &x,
+                inputs: sys.inputs(t),
+                evaluation: &eval,
+            });
+        }
+    }
+    summary.steps = step;
+    summary.final_time_s = t;
+    summary.final_state = x;
+    Ok(summary)
+}
+
+fn update_quasi_static(
+    sys: &RotorSystem,
+    t_s: f64,
+    x: &mut [f64],
+    window: &mut ThrustWindow,
+) -> Result<(), SimulationError> {
+    if sys.model.options.inflow != InflowModel::QuasiStatic || sys.model.atmosphere.density_kg_m3 <= 0.0 {
+        return Ok(());
+    }
+    window.push(sys.evaluate(t_s, x).total.thrust_n);
+    let u = sys.inputs(t_s);
+    let v = solve_glauert(&sys.disk_flow(&u), sys.thrust_per_2rho_a(window.mean()), x[idx::INFLOW])
+        .map_err(|source| SimulationError::Inflow { t_s, source })?;
+    x[idx::INFLOW] = v;
+    Ok(())
+}
+
+fn check_finite(x: &[f64], t_s: f64, blades: usize) -> Result<(), SimulationError> {
+    if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+        return Err(SimulationError::NonFinite {
+            t_s,
+            what: state_name(blades, i),
+            last_omega_rad_s: x[idx::OMEGA],
+        });
+    }
+    Ok(())
+}
+
+fn track_extremes(s: &mut Summary, model: &RotorModel, t: f64, x: &[f64]) {
+    let om = x[idx::OMEGA];
+    if om < s.rotor_speed_min.value {
+        s.rotor_speed_min = Extreme { value: om, t_s: t };
+    }
+    if om > s.rotor_speed_max.value {
+        s.rotor_speed_max = Extreme { value: om, t_s: t };
+    }
+    let b = model.blades();
+    for n in 0..b {
+        let beta = x[idx::BETA0 + n];
+        if beta < s.flap_min[n].value {
+            s.flap_min[n] = Extreme { value: beta, t_s: t };
+        }
+        if beta > s.flap_max[n].value {
+            s.flap_max[n] = Extreme { value: beta, t_s: t };
+        }
+        if let Some(stops) = model.rotor.flap_stops {
+            if beta > stops.up_rad || beta < stops.down_rad {
+                s.stop_contact = true;
+            }
+        }
+    }
+}
+
+/// Detect each blade passing ψ = 0 and ψ = π during the step [t, t+h] and
+/// interpolate its flap angle with a cubic Hermite polynomial.
+#[allow(clippy::too_many_arguments)]
+fn report_crossings(
+    sys: &RotorSystem,
+    t: f64,
+    h: f64,
+    x0: &[f64],
+    dx0: &[f64],
+    x1: &[f64],
+    dx1: &[f64],
+    recorder: &mut dyn Recorder,
+) {
+    let b = sys.model.blades();
+    let dpsi = x1[idx::PSI] - x0[idx::PSI];
+    if dpsi == 0.0 || h == 0.0 {
+        return;
+    }
+    for n in 0..b {
+        let p0 = sys.blade_azimuth_rad(x0[idx::PSI], n);
+        let p1 = p0 + dpsi;
+        for target in [0.0, PI] {
+            // Crossing of target + 2πk within (p0, p1] (either direction of rotation).
+            let k = ((p1.max(p0) - target) / (2.0 * PI)).floor();
+            let level = target + 2.0 * PI * k;
+            let crossed = (p0 < level && level <= p1) || (p1 <= level && level < p0);
+            if !crossed {
+                continue;
+            }
+            let s = (level - p0) / dpsi;
+            let i = idx::BETA0 + n;
+            let flap = hermite(x0[i], dx0[i] * h, x1[i], dx1[i] * h, s);
+            recorder.crossing(&AzimuthCrossing {
+                t_s: t + s * h,
+                blade: n,
+                azimuth_rad: target,
+                flap_rad: flap,
+            });
+        }
+    }
+}
+
+/// Cubic Hermite interpolation on [0, 1] with end values and scaled slopes.
+fn hermite(y0: f64, m0: f64, y1: f64, m1: f64, s: f64) -> f64 {
+    let s2 = s * s;
+    let s3 = s2 * s;
+    (2.0 * s3 - 3.0 * s2 + 1.0) * y0 + (s3 - 2.0 * s2 + s) * m0 + (-2.0 * s3 + 3.0 * s2) * y1 + (s3 - s2) * m1
+}
