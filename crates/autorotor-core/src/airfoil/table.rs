@@ -17,9 +17,12 @@
 //! - A symmetric section may be given on 0°..=180° only, with `mirror = true`; the negative
 //!   side is cl(−α) = −cl(α), cd(−α) = cd(α), cm(−α) = −cm(α).
 //!
-//! The lookup is allocation-free: each polar has a uniform bucket index over [−π, π] giving
-//! the last grid point at or before the bucket start, followed by a short forward scan;
-//! slopes, ln Re and 1/Δln Re are precomputed.
+//! Lookup (allocation- and division-free): all polars are sampled onto the union of their α
+//! grids (their own points keep their exact values; added points lie on the same straight
+//! segments, so each polar's piecewise-linear curve is unchanged), and a uniform bucket index
+//! over [−π, π] maps α to the last grid point at or before the bucket start, followed by a
+//! short forward scan. One search then serves every Re; per-point slopes, ln Re and
+//! 1/Δ ln Re are precomputed.
 
 use std::f64::consts::{PI, TAU};
 use std::fmt;
@@ -32,7 +35,7 @@ const ALPHA_TOL_RAD: f64 = 1e-9;
 const SEAM_TOL: f64 = 1e-6;
 /// Bucket count bounds for the α index.
 const MIN_BUCKETS: usize = 1440;
-const MAX_BUCKETS: usize = 1 << 16;
+const MAX_BUCKETS: usize = 1 << 13;
 /// Bucket starts are taken this far below the exact bucket edge, so that rounding in the
 /// bucket computation can never place the scan start after the right segment.
 const BUCKET_EDGE_MARGIN_RAD: f64 = 1e-12;
@@ -52,12 +55,10 @@ pub struct PolarAtRe {
     pub cm: Vec<f64>,
 }
 
-/// Grid point with the slopes (per radian) of the segment that starts there; the last point
-/// has zero slopes so that α at or beyond the last grid angle returns its values exactly.
+/// One polar's values at one grid point, with the slopes (per radian) of the segment that
+/// starts there; the last grid point has zero slopes, so α at or beyond it returns its values.
 #[derive(Clone, Copy, Debug)]
-#[repr(C, align(64))]
 struct Node {
-    alpha_rad: f64,
     cl: f64,
     cd: f64,
     cm: f64,
@@ -66,86 +67,13 @@ struct Node {
     dcm_per_rad: f64,
 }
 
-/// Lookup acceleration for one polar.
-#[derive(Clone)]
-struct Lookup {
-    nodes: Vec<Node>,
-    /// For bucket k (start −π + k·h), the last node index at or before the start.
-    bucket_start: Vec<u32>,
-}
-
-impl Lookup {
-    fn build(polar: &PolarAtRe, n_buckets: usize) -> Result<Lookup, String> {
-        let n = polar.alpha_rad.len();
-        let mut nodes = Vec::with_capacity(n);
-        for i in 0..n {
-            let (dcl, dcd, dcm) = if i + 1 < n {
-                let inv_dalpha = 1.0 / (polar.alpha_rad[i + 1] - polar.alpha_rad[i]);
-                (
-                    (polar.cl[i + 1] - polar.cl[i]) * inv_dalpha,
-                    (polar.cd[i + 1] - polar.cd[i]) * inv_dalpha,
-                    (polar.cm[i + 1] - polar.cm[i]) * inv_dalpha,
-                )
-            } else {
-                (0.0, 0.0, 0.0)
-            };
-            if !(dcl.is_finite() && dcd.is_finite() && dcm.is_finite()) {
-                return Err(format!(
-                    "{}: slope between α = {} and the next angle is not finite \
-                     (angles too close together)",
-                    re_label(polar.reynolds),
-                    fmt_deg(polar.alpha_rad[i])
-                ));
-            }
-            nodes.push(Node {
-                alpha_rad: polar.alpha_rad[i],
-                cl: polar.cl[i],
-                cd: polar.cd[i],
-                cm: polar.cm[i],
-                dcl_per_rad: dcl,
-                dcd_per_rad: dcd,
-                dcm_per_rad: dcm,
-            });
-        }
-        let bucket_width_rad = TAU / n_buckets as f64;
-        let mut bucket_start = Vec::with_capacity(n_buckets);
-        let mut i = 0usize;
-        for k in 0..n_buckets {
-            let edge_rad = -PI + k as f64 * bucket_width_rad - BUCKET_EDGE_MARGIN_RAD;
-            while i + 1 < n && polar.alpha_rad[i + 1] <= edge_rad {
-                i += 1;
-            }
-            // n ≤ u32::MAX is checked by the caller.
-            bucket_start.push(i as u32);
-        }
-        Ok(Lookup {
-            nodes,
-            bucket_start,
-        })
-    }
-
-    /// Index of the segment containing `alpha_rad` (last node if at or beyond it).
+impl Node {
     #[inline(always)]
-    fn segment(&self, alpha_rad: f64, inv_bucket_width_rad: f64) -> usize {
-        // Saturating cast: NaN and α < −π give bucket 0.
-        let bucket = ((alpha_rad + PI) * inv_bucket_width_rad) as usize;
-        let bucket = bucket.min(self.bucket_start.len() - 1);
-        let mut i = self.bucket_start[bucket] as usize;
-        let last = self.nodes.len() - 1;
-        while i < last && self.nodes[i + 1].alpha_rad <= alpha_rad {
-            i += 1;
-        }
-        i
-    }
-
-    #[inline(always)]
-    fn eval(&self, i: usize, alpha_rad: f64) -> Coefficients {
-        let node = &self.nodes[i];
-        let d_rad = alpha_rad - node.alpha_rad;
+    fn eval(&self, d_rad: f64) -> Coefficients {
         Coefficients {
-            cl: node.cl + node.dcl_per_rad * d_rad,
-            cd: node.cd + node.dcd_per_rad * d_rad,
-            cm: node.cm + node.dcm_per_rad * d_rad,
+            cl: self.cl + self.dcl_per_rad * d_rad,
+            cd: self.cd + self.dcd_per_rad * d_rad,
+            cm: self.cm + self.dcm_per_rad * d_rad,
         }
     }
 }
@@ -157,16 +85,29 @@ pub struct AirfoilTable {
     name: String,
     /// Sorted by Reynolds number, ascending.
     polars: Vec<PolarAtRe>,
-    lookups: Vec<Lookup>,
-    reynolds: Vec<f64>,
-    /// ln Re of each polar (by [`FastLn`], so that w = 0 exactly at a polar's own Re).
-    ln_reynolds: Vec<f64>,
-    /// 1 / (ln Re_{j+1} − ln Re_j) for each interval.
-    inv_dln_reynolds: Vec<f64>,
-    fast_ln: Box<FastLn>,
+    /// Union of the polars' α grids (rad), followed by a NaN sentinel that stops scans.
+    grid_alpha_rad: Vec<f64>,
+    /// `nodes[i * n_polars + j]`: polar j at `grid_alpha_rad[i]`.
+    nodes: Vec<Node>,
+    /// For bucket k (starting at −π + k·h), the last grid index at or before its start.
+    bucket_start: Vec<u32>,
     inv_bucket_width_rad: f64,
-    /// All polars share the same α grid, so one segment search serves them all.
-    common_grid: bool,
+    /// Reynolds numbers of the polars, ascending.
+    reynolds: Vec<f64>,
+    /// `re_intervals[j]`: between polars j and j + 1.
+    re_intervals: Vec<ReInterval>,
+    fast_ln: Box<FastLn>,
+}
+
+/// Precomputed data of the Re interval between polars j and j + 1.
+#[derive(Clone, Copy, Debug)]
+struct ReInterval {
+    /// Re of polar j + 1.
+    reynolds_hi: f64,
+    /// ln Re of polar j (by [`FastLn`], so that w = 0 exactly at the polar's own Re).
+    ln_reynolds_lo: f64,
+    /// 1 / (ln Re_{j+1} − ln Re_j).
+    inv_dln_reynolds: f64,
 }
 
 impl fmt::Debug for AirfoilTable {
@@ -228,33 +169,90 @@ impl AirfoilTable {
             }
         }
 
-        let max_points = full.iter().map(|p| p.alpha_rad.len()).max().unwrap_or(0);
-        if max_points > u32::MAX as usize {
-            return Err(format!("too many points in one polar ({max_points})"));
+        // Union grid and every polar sampled on it.
+        let mut grid_alpha_rad: Vec<f64> = full.iter().flat_map(|p| p.alpha_rad.clone()).collect();
+        grid_alpha_rad.sort_by(f64::total_cmp);
+        grid_alpha_rad.dedup();
+        let n_grid = grid_alpha_rad.len();
+        if n_grid >= u32::MAX as usize {
+            return Err(format!("too many angles of attack ({n_grid})"));
         }
-        let n_buckets = max_points.saturating_mul(4).clamp(MIN_BUCKETS, MAX_BUCKETS);
-        let lookups = full
-            .iter()
-            .map(|p| Lookup::build(p, n_buckets))
-            .collect::<Result<Vec<_>, _>>()?;
+        let n_polars = full.len();
+        let samples: Vec<[Vec<f64>; 3]> = full.iter().map(|p| sample(p, &grid_alpha_rad)).collect();
+        let mut nodes = Vec::with_capacity(n_grid * n_polars);
+        for i in 0..n_grid {
+            for (j, [cl, cd, cm]) in samples.iter().enumerate() {
+                let (dcl, dcd, dcm) = if i + 1 < n_grid {
+                    let inv_dalpha = 1.0 / (grid_alpha_rad[i + 1] - grid_alpha_rad[i]);
+                    (
+                        (cl[i + 1] - cl[i]) * inv_dalpha,
+                        (cd[i + 1] - cd[i]) * inv_dalpha,
+                        (cm[i + 1] - cm[i]) * inv_dalpha,
+                    )
+                } else {
+                    (0.0, 0.0, 0.0)
+                };
+                if !(dcl.is_finite() && dcd.is_finite() && dcm.is_finite()) {
+                    return Err(format!(
+                        "{}: slope after α = {} is not finite (angles too close together)",
+                        re_label(full[j].reynolds),
+                        fmt_deg(grid_alpha_rad[i])
+                    ));
+                }
+                nodes.push(Node {
+                    cl: cl[i],
+                    cd: cd[i],
+                    cm: cm[i],
+                    dcl_per_rad: dcl,
+                    dcd_per_rad: dcd,
+                    dcm_per_rad: dcm,
+                });
+            }
+        }
+
+        // Buckets no wider than the finest grid spacing where possible (then one scan step
+        // suffices), within [MIN_BUCKETS, MAX_BUCKETS].
+        let min_spacing_rad = grid_alpha_rad
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .fold(TAU, f64::min);
+        let n_buckets = ((TAU / min_spacing_rad).ceil() as usize).clamp(MIN_BUCKETS, MAX_BUCKETS);
+        let bucket_width_rad = TAU / n_buckets as f64;
+        let mut bucket_start = Vec::with_capacity(n_buckets);
+        let mut i = 0usize;
+        for k in 0..n_buckets {
+            let edge_rad = -PI + k as f64 * bucket_width_rad - BUCKET_EDGE_MARGIN_RAD;
+            while i + 1 < n_grid && grid_alpha_rad[i + 1] <= edge_rad {
+                i += 1;
+            }
+            bucket_start.push(i as u32); // n_grid < u32::MAX checked above
+        }
+        // NaN compares false, so scans never step onto the sentinel.
+        grid_alpha_rad.push(f64::NAN);
+
         let reynolds: Vec<f64> = full.iter().map(|p| p.reynolds).collect();
         let fast_ln = Box::new(FastLn::new());
-        let ln_reynolds: Vec<f64> = reynolds.iter().map(|&re| fast_ln.ln(re)).collect();
-        let inv_dln_reynolds = ln_reynolds
+        let re_intervals = reynolds
             .windows(2)
-            .map(|w| 1.0 / (w[1] - w[0]))
+            .map(|w| {
+                let (ln_lo, ln_hi) = (fast_ln.ln(w[0]), fast_ln.ln(w[1]));
+                ReInterval {
+                    reynolds_hi: w[1],
+                    ln_reynolds_lo: ln_lo,
+                    inv_dln_reynolds: 1.0 / (ln_hi - ln_lo),
+                }
+            })
             .collect();
-        let common_grid = full.iter().all(|p| p.alpha_rad == full[0].alpha_rad);
         Ok(AirfoilTable {
             name: name.to_string(),
             polars: full,
-            lookups,
-            reynolds,
-            ln_reynolds,
-            inv_dln_reynolds,
-            fast_ln,
+            grid_alpha_rad,
+            nodes,
+            bucket_start,
             inv_bucket_width_rad: n_buckets as f64 / TAU,
-            common_grid,
+            reynolds,
+            re_intervals,
+            fast_ln,
         })
     }
 
@@ -282,46 +280,77 @@ impl AirfoilTable {
     #[inline]
     pub fn coefficients(&self, alpha_rad: f64, reynolds: f64) -> Coefficients {
         let alpha_rad = wrap_alpha_rad(alpha_rad);
-        let last = self.lookups.len() - 1;
+
+        // Segment search: bucket (saturating cast: NaN and α < −π give bucket 0), then one
+        // branch-free step and a rarely taken scan; the NaN sentinel stops both.
+        let bucket = ((alpha_rad + PI) * self.inv_bucket_width_rad) as i64;
+        let bucket = bucket.clamp(0, self.bucket_start.len() as i64 - 1) as usize;
+        let mut i = self.bucket_start[bucket] as usize;
+        i += usize::from(self.grid_alpha_rad[i + 1] <= alpha_rad);
+        while self.grid_alpha_rad[i + 1] <= alpha_rad {
+            i += 1;
+        }
+        let d_rad = alpha_rad - self.grid_alpha_rad[i];
+
+        let n_polars = self.reynolds.len();
+        let row = i * n_polars;
+        let last = n_polars - 1;
         // Explicit branch: Re ≤ 0, NaN, or at/below the lowest polar → lowest polar (no ln).
         if reynolds.is_nan() || reynolds <= self.reynolds[0] {
-            return self.single(0, alpha_rad);
+            return self.nodes[row].eval(d_rad);
         }
         if reynolds >= self.reynolds[last] {
-            return self.single(last, alpha_rad);
+            return self.nodes[row + last].eval(d_rad);
         }
         // Here reynolds[0] < Re < reynolds[last], so the scan stops at j + 1 ≤ last.
         let mut j = 0;
-        while self.reynolds[j + 1] <= reynolds {
+        while self.re_intervals[j].reynolds_hi <= reynolds {
             j += 1;
         }
+        let interval = &self.re_intervals[j];
         // Re is finite and normal here (strictly between two valid Reynolds numbers).
-        let w = (self.fast_ln.ln(reynolds) - self.ln_reynolds[j]) * self.inv_dln_reynolds[j];
-        let lo_table = &self.lookups[j];
-        let hi_table = &self.lookups[j + 1];
-        let i_lo = lo_table.segment(alpha_rad, self.inv_bucket_width_rad);
-        let i_hi = if self.common_grid {
-            i_lo
-        } else {
-            hi_table.segment(alpha_rad, self.inv_bucket_width_rad)
+        let w = (self.fast_ln.ln(reynolds) - interval.ln_reynolds_lo) * interval.inv_dln_reynolds;
+        let (lo, hi) = match &self.nodes[row + j..row + j + 2] {
+            [lo, hi] => (lo.eval(d_rad), hi.eval(d_rad)),
+            _ => unreachable!("a two-element slice"),
         };
-        let lo = lo_table.eval(i_lo, alpha_rad);
-        let hi = hi_table.eval(i_hi, alpha_rad);
         Coefficients {
             cl: lo.cl + w * (hi.cl - lo.cl),
             cd: lo.cd + w * (hi.cd - lo.cd),
             cm: lo.cm + w * (hi.cm - lo.cm),
         }
     }
+}
 
-    #[inline(always)]
-    fn single(&self, j: usize, alpha_rad: f64) -> Coefficients {
-        let table = &self.lookups[j];
-        table.eval(
-            table.segment(alpha_rad, self.inv_bucket_width_rad),
-            alpha_rad,
-        )
+/// `[cl, cd, cm]` of polar `p` at each angle of `grid_rad` (sorted; a superset of the
+/// polar's own angles, where the stored values are copied exactly). Between the polar's
+/// points: linear interpolation; outside its range (only within the 1e-9 rad end
+/// tolerance): the end value.
+fn sample(p: &PolarAtRe, grid_rad: &[f64]) -> [Vec<f64>; 3] {
+    let n = p.alpha_rad.len();
+    let mut out = [
+        Vec::with_capacity(grid_rad.len()),
+        Vec::with_capacity(grid_rad.len()),
+        Vec::with_capacity(grid_rad.len()),
+    ];
+    let mut k = 0usize;
+    for &a in grid_rad {
+        while k + 1 < n && p.alpha_rad[k + 1] <= a {
+            k += 1;
+        }
+        let values = |v: &[f64]| {
+            if a <= p.alpha_rad[k] || k + 1 == n {
+                v[k] // exact at own points; end values outside the range
+            } else {
+                let t = (a - p.alpha_rad[k]) / (p.alpha_rad[k + 1] - p.alpha_rad[k]);
+                v[k] + t * (v[k + 1] - v[k])
+            }
+        };
+        out[0].push(values(&p.cl));
+        out[1].push(values(&p.cd));
+        out[2].push(values(&p.cm));
     }
+    out
 }
 
 /// Wraps an angle into (−π, π]; angles already inside are returned unchanged.
@@ -341,11 +370,7 @@ fn ceil_fast(x: f64) -> f64 {
     // 2⁵²: every float of this magnitude or more is already an integer.
     if x.abs() < 4_503_599_627_370_496.0 {
         let t = x as i64 as f64; // truncates towards zero
-        if t < x {
-            t + 1.0
-        } else {
-            t
-        }
+        t + f64::from(u8::from(t < x))
     } else {
         x
     }

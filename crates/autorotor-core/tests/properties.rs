@@ -1,0 +1,1 @@
+//! Property tests: identities that hold for any state, symmetry, phase lock.

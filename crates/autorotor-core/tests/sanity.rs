@@ -1,0 +1,1 @@
+//! Physics sanity against the paper's numbers.
