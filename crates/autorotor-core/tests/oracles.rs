@@ -130,9 +130,10 @@ fn flap_natural_frequency_with_hinge_offset() {
         rk.step(&sys, k as f64 * h, h, &mut x);
         drift = drift.max((integral(&x) - c0).abs());
     }
-    // 34° amplitude: RK4 truncation at Δψ = 1° leaves ~1e-10 absolute drift
-    // over 5 revolutions; an error in the K(β)Ω²sinβ term would be O(β0³).
-    assert!(drift < 1e-9 * c0.abs(), "large-amplitude integral drift {drift:e}");
+    // RK4 dissipates an oscillator's energy by (νΔψ)⁶/72 per step: ≈ 1e-9 of
+    // it over these 1800 steps; allow 5× that for the nonlinearity. An error
+    // in the K(β)Ω²sinβ term would be O(β0³) ≈ 0.2.
+    assert!(drift < 5e-9 * c0.abs(), "large-amplitude integral drift {drift:e}");
 }
 
 /// §10.4: hover, ξ = x_c = 0, B = 1: β'' + (γ/8)β' + β = 0, i.e. damping ratio

@@ -94,6 +94,8 @@ pub struct AirfoilTable {
     inv_bucket_width_rad: f64,
     /// Reynolds numbers of the polars, ascending.
     reynolds: Vec<f64>,
+    reynolds_min: f64,
+    reynolds_max: f64,
     /// `re_intervals[j]`: between polars j and j + 1.
     re_intervals: Vec<ReInterval>,
     fast_ln: Box<FastLn>,
@@ -250,6 +252,8 @@ impl AirfoilTable {
             nodes,
             bucket_start,
             inv_bucket_width_rad: n_buckets as f64 / TAU,
+            reynolds_min: reynolds[0],
+            reynolds_max: reynolds[n_polars - 1],
             reynolds,
             re_intervals,
             fast_ln,
@@ -268,7 +272,7 @@ impl AirfoilTable {
 
     /// Lowest and highest Reynolds numbers in the table.
     pub fn reynolds_range(&self) -> (f64, f64) {
-        (self.reynolds[0], self.reynolds[self.reynolds.len() - 1])
+        (self.reynolds_min, self.reynolds_max)
     }
 
     /// Section coefficients at angle of attack `alpha_rad` (any finite angle; wrapped into
@@ -296,13 +300,13 @@ impl AirfoilTable {
         let row = i * n_polars;
         let last = n_polars - 1;
         // Explicit branch: Re ≤ 0, NaN, or at/below the lowest polar → lowest polar (no ln).
-        if reynolds.is_nan() || reynolds <= self.reynolds[0] {
+        if reynolds.is_nan() || reynolds <= self.reynolds_min {
             return self.nodes[row].eval(d_rad);
         }
-        if reynolds >= self.reynolds[last] {
+        if reynolds >= self.reynolds_max {
             return self.nodes[row + last].eval(d_rad);
         }
-        // Here reynolds[0] < Re < reynolds[last], so the scan stops at j + 1 ≤ last.
+        // Here Re_min < Re < Re_max, so the scan stops at an interval j ≤ last − 1.
         let mut j = 0;
         while self.re_intervals[j].reynolds_hi <= reynolds {
             j += 1;
