@@ -49,6 +49,13 @@ impl SimulationSpec {
         }
     }
 
+    /// The same spec with azimuth step `step_rad`, the Δt cap scaled with it.
+    pub fn with_step(mut self, step_rad: f64) -> SimulationSpec {
+        self.max_step_s *= step_rad / self.step_rad;
+        self.step_rad = step_rad;
+        self
+    }
+
     /// Time step at rotor speed Ω.
     #[inline]
     pub fn time_step_s(&self, omega_rad_s: f64) -> f64 {
@@ -275,13 +282,14 @@ pub fn simulate(
     let mut rk = Rk4::new(sys.dim());
     let window_len = (2.0 * PI / (b as f64 * spec.step_rad)).round() as usize;
 
+    // Quasi-static inflow: thrust over the last 1/b rev (continues across settling).
+    let mut window = ThrustWindow::new(window_len, sys.evaluate(0.0, &x).total.thrust_n);
     // Settling at fixed Ω with the inputs frozen at t = 0.
     if spec.settle_revs > 0 {
         sys.hold_rotor_speed = true;
         sys.freeze_inputs_at_s = Some(0.0);
         let h = spec.time_step_s(x[idx::OMEGA]);
         let n = (spec.settle_revs as f64 * 2.0 * PI / (x[idx::OMEGA].abs() * h).max(1e-300)).round() as usize;
-        let mut window = ThrustWindow::new(window_len, sys.evaluate(0.0, &x).total.thrust_n);
         for k in 0..n {
             rk.step(&sys, k as f64 * h, h, &mut x);
             update_quasi_static(&sys, 0.0, &mut x, &mut window)?;
@@ -312,7 +320,6 @@ pub fn simulate(
         final_state: vec![],
         initial_state,
     };
-    let mut window = ThrustWindow::new(window_len, eval.total.thrust_n);
     let mut prev = x.clone();
     let mut prev_dx = vec![0.0; x.len()];
     let mut dx = vec![0.0; x.len()];

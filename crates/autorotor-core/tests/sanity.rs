@@ -1,1 +1,150 @@
-//! Physics sanity against the paper's numbers.
+//! Physics sanity against the paper's numbers (`val_*`), the Glauert
+//! residual at steady state, and regression values of our own (`regress_*`).
+
+use crate::support::*;
+use autorotor_core::aero::AeroModel;
+use autorotor_core::dynamics::*;
+use autorotor_core::inflow::InflowModel;
+use autorotor_core::schedule::Schedule;
+use autorotor_core::simulate::*;
+use autorotor_core::units::{deg_to_rad, rad_s_to_rpm, rpm_to_rad_s};
+
+/// Keeps the last record's thrust and the rotor speed history.
+#[derive(Default)]
+struct Tail {
+    t_s: Vec<f64>,
+    omega: Vec<f64>,
+    thrust_n: Vec<f64>,
+    induced: Vec<f64>,
+    glauert: Vec<f64>,
+}
+impl Recorder for Tail {
+    fn record(&mut self, r: &Record) {
+        self.t_s.push(r.t_s);
+        self.omega.push(r.state[idx::OMEGA]);
+        self.thrust_n.push(r.evaluation.total.thrust_n);
+        self.induced.push(r.state[idx::INFLOW]);
+        self.glauert.push(r.evaluation.glauert_residual_m2_s2);
+    }
+}
+
+const V_30FT: f64 = 36.48; // μ = 0.2 at 380 rpm and α_s = 4° (equations.md §11)
+
+/// Niemi & Gowda 2011, Figs 13–14 initial condition: the 30 ft rotor at
+/// α_s = 4°, θ0 = 6°, μ = 0.2 autorotates at 380 rpm with C_T = 0.005.
+/// With the §12 NACA 0015-like section the free rotor released at 380 rpm
+/// must settle within ±5 % in rpm and ±15 % in C_T (the tolerances of the
+/// paper-reproduction report, issue 5); equations.md §12 found ≈376 rpm and
+/// C_T ≈ 0.0047. Settled: the revolution-mean rpm changes < 0.02 rpm in the last 5 s.
+#[test]
+fn val_paper_30ft_steady_autorotation() {
+    let model = prototype_model(ModelOptions::default());
+    let man = Maneuver::steady(deg_to_rad(4.0), V_30FT, deg_to_rad(6.0));
+    let om0 = rpm_to_rad_s(380.0);
+    let mut spec = SimulationSpec::for_rotor_speed(40.0, om0);
+    spec.settle_revs = 10;
+    let mut rec = Tail::default();
+    let s = simulate(&model, &man, &InitialConditions::uniform(3, om0, 0.06), &spec, &mut rec).unwrap();
+    // Revolution averages (Ω carries a 3/rev ripple of 0.16 rpm).
+    let om = s.final_state[idx::OMEGA];
+    let rev_s = 2.0 * std::f64::consts::PI / om;
+    let mean_over = |v: &[f64], t_end: f64| {
+        let k: Vec<usize> = (0..rec.t_s.len()).filter(|&k| rec.t_s[k] >= t_end - rev_s && rec.t_s[k] < t_end).collect();
+        k.iter().map(|&k| v[k]).sum::<f64>() / k.len() as f64
+    };
+    let om_mean = mean_over(&rec.omega, 40.0);
+    let rpm = rad_s_to_rpm(om_mean);
+    let drift = rad_s_to_rpm((om_mean - mean_over(&rec.omega, 35.0)).abs());
+    let t_mean = mean_over(&rec.thrust_n, 40.0);
+    let r = model.rotor.radius_m;
+    let ct = t_mean / (model.atmosphere.density_kg_m3 * model.rotor.disk_area_m2() * (om_mean * r).powi(2));
+    let mu = V_30FT * deg_to_rad(4.0).cos() / (om_mean * r);
+    eprintln!("30 ft rotor settles at {rpm:.2} rpm, C_T = {ct:.5}, μ = {mu:.4} (paper: 380 rpm, 0.005, 0.2)");
+    assert!(drift < 0.02, "not settled: {drift} rpm change in the last 5 s");
+    assert!(rel(rpm, 380.0) < 0.05, "rpm {rpm}");
+    assert!(rel(ct, 0.005) < 0.15, "C_T {ct}");
+}
+
+/// equations.md §6: a converged steady state satisfies Glauert to 1e-8
+/// (relative to T/(2ρA)) whichever inflow option is used. Pitt–Peters carries
+/// the b/rev thrust ripple, so its residual is the revolution average
+/// (smooth linear aerodynamics: the sampled average is spectrally exact);
+/// quasi-static solves Glauert with the thrust averaged over 1/b rev.
+#[test]
+fn glauert_residual_at_steady_state() {
+    let man = Maneuver::steady(deg_to_rad(4.0), V_30FT, deg_to_rad(6.0));
+    let om = rpm_to_rad_s(376.0);
+    for (inflow, linear) in [(InflowModel::PittPeters, true), (InflowModel::QuasiStatic, false)] {
+        let mut model = prototype_model(ModelOptions { rotor_speed_equation: RotorSpeedEquation::Fixed, inflow, ..ModelOptions::default() });
+        if linear {
+            model.aero = AeroModel::Linear { lift_slope_per_rad: 5.73, cd0: 0.01, reverse_flow_fix: false };
+        }
+        let sys = RotorSystem::new(&model, &man);
+        let mut spec = SimulationSpec::for_rotor_speed(2.0 * std::f64::consts::PI / om, om);
+        spec.settle_revs = 40;
+        let mut rec = Tail::default();
+        simulate(&model, &man, &InitialConditions::uniform(3, om, 0.06), &spec, &mut rec).unwrap();
+        let n = rec.t_s.len() - 1; // one revolution, endpoint excluded
+        let t_mean = rec.thrust_n[..n].iter().sum::<f64>() / n as f64;
+        let scale = sys.thrust_per_2rho_a(t_mean);
+        let residual = match inflow {
+            InflowModel::PittPeters => rec.glauert[..n].iter().sum::<f64>() / n as f64,
+            _ => {
+                // Glauert at the revolution-mean thrust and the (constant) v_i.
+                let u = sys.inputs(0.0);
+                sys.disk_flow(&u).glauert_residual(rec.induced[n], scale)
+            }
+        };
+        eprintln!("{inflow:?}: Glauert residual {:.2e} of T/(2ρA) = {scale:.3} m²/s²", residual / scale);
+        assert!((residual / scale).abs() <= 1e-8, "{inflow:?}: residual {residual:e} vs {scale}");
+    }
+}
+
+fn dip(depth_deg: f64, half_s: f64) -> Maneuver {
+    Maneuver {
+        shaft_angle_rad: Schedule::Dip {
+            base: deg_to_rad(4.0),
+            depth: deg_to_rad(depth_deg),
+            start_s: 0.0,
+            down_s: half_s,
+            hold_s: 0.0,
+            up_s: half_s,
+        },
+        ..Maneuver::steady(deg_to_rad(4.0), V_30FT, deg_to_rad(6.0))
+    }
+}
+
+/// Our own results for the paper's two manoeuvres (equations.md §12 shapes:
+/// α_s = 4° − (d/2)(1 − cos 2πt/T)), starting at 380 rpm with the flapping
+/// settled. Regression values from this implementation (2026-12-13), to
+/// 0.05 rpm; equations.md §12's reference implementation found 362.9 rpm
+/// (Manoeuvre 1) and 330 rpm (Manoeuvre 2); the paper ≈365 and ≈335.
+#[test]
+fn regress_paper_manoeuvres_rpm_minima() {
+    let model = prototype_model(ModelOptions::default());
+    let om0 = rpm_to_rad_s(380.0);
+    let init = InitialConditions::uniform(3, om0, 0.06);
+    let run = |man: &Maneuver, duration: f64| {
+        let mut spec = SimulationSpec::for_rotor_speed(duration, om0);
+        spec.settle_revs = 20;
+        simulate(&model, man, &init, &spec, &mut NullRecorder).unwrap()
+    };
+    let m1 = run(&dip(4.0, 1.0), 6.0);
+    let m2 = run(&dip(8.0, 2.0), 8.0);
+    let (min1, min2) = (rad_s_to_rpm(m1.rotor_speed_min.value), rad_s_to_rpm(m2.rotor_speed_min.value));
+    let (end1, end2) = (rad_s_to_rpm(m1.final_state[idx::OMEGA]), rad_s_to_rpm(m2.final_state[idx::OMEGA]));
+    eprintln!(
+        "manoeuvre 1: min {min1:.4} rpm at {:.2} s, {end1:.4} rpm at 6 s; manoeuvre 2: min {min2:.4} rpm at {:.2} s, {end2:.4} rpm at 8 s",
+        m1.rotor_speed_min.t_s, m2.rotor_speed_min.t_s
+    );
+    for (got, want, what) in [
+        (min1, 363.970, "manoeuvre 1 minimum"),
+        (end1, 369.684, "manoeuvre 1 at 6 s"),
+        (min2, 331.183, "manoeuvre 2 minimum"),
+        (end2, 353.735, "manoeuvre 2 at 8 s"),
+    ] {
+        assert!((got - want).abs() < 0.05, "{what}: {got:.4} rpm, regression value {want}");
+    }
+    // Shape: manoeuvre 1 recovers towards the start, manoeuvre 2 barely does.
+    assert!(end1 - min1 > 5.0 && end2 < 360.0);
+}

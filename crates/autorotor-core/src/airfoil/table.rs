@@ -314,10 +314,9 @@ impl AirfoilTable {
         let interval = &self.re_intervals[j];
         // Re is finite and normal here (strictly between two valid Reynolds numbers).
         let w = (self.fast_ln.ln(reynolds) - interval.ln_reynolds_lo) * interval.inv_dln_reynolds;
-        let (lo, hi) = match &self.nodes[row + j..row + j + 2] {
-            [lo, hi] => (lo.eval(d_rad), hi.eval(d_rad)),
-            _ => unreachable!("a two-element slice"),
-        };
+        let pair = &self.nodes[row + j..row + j + 2]; // one bounds check for both
+        let lo = pair[0].eval(d_rad);
+        let hi = pair[1].eval(d_rad);
         Coefficients {
             cl: lo.cl + w * (hi.cl - lo.cl),
             cd: lo.cd + w * (hi.cd - lo.cd),
@@ -673,12 +672,20 @@ mod tests {
             false,
         )
         .unwrap();
-        for i in 1..irregular.alpha_rad.len() {
-            let c = table.coefficients(irregular.alpha_rad[i], 1e6);
-            assert_eq!(c.cl, irregular.cl[i]);
-            assert_eq!(c.cd, irregular.cd[i]);
-            assert_eq!(c.cm, irregular.cm[i]);
+        // Every polar (lowest, interior, highest) is exact at its own grid points, although
+        // the lookup grid is the union of all three.
+        for p in table.polars() {
+            for i in 1..p.alpha_rad.len() {
+                let c = table.coefficients(p.alpha_rad[i], p.reynolds);
+                assert_eq!(
+                    (c.cl, c.cd, c.cm),
+                    (p.cl[i], p.cd[i], p.cm[i]),
+                    "Re {}",
+                    p.reynolds
+                );
+            }
         }
+        assert_eq!(table.polars()[1], irregular);
     }
 
     #[test]
