@@ -1,1 +1,99 @@
-fn main(){}
+//! Hot-path benchmarks (divan): one right-hand-side evaluation, one rotor
+//! revolution, and the 6 s Fig 14-like manoeuvre of the 30 ft rotor at
+//! Δψ = 1°. Run with `cargo bench -p autorotor-core`.
+
+use autorotor_core::aero::AeroModel;
+use autorotor_core::airfoil::{AirfoilTable, ParametricAirfoil, PolarAtRe, Section};
+use autorotor_core::atmosphere::Atmosphere;
+use autorotor_core::dynamics::{idx, Maneuver, ModelOptions, RotorModel, RotorSystem};
+use autorotor_core::integrate::{OdeSystem, Rk4};
+use autorotor_core::presets;
+use autorotor_core::schedule::Schedule;
+use autorotor_core::simulate::{simulate, InitialConditions, NullRecorder, SimulationSpec};
+use autorotor_core::units::{deg_to_rad, rpm_to_rad_s};
+use divan::black_box;
+
+fn main() {
+    divan::main();
+}
+
+fn model(section: Section) -> RotorModel {
+    let p = presets::find("prototype-30ft").unwrap();
+    RotorModel::new(p.rotor, AeroModel::Section(section), Atmosphere::sea_level(), ModelOptions::default())
+}
+
+/// A 2-Re, 1°-spaced 360° table built from the parametric section.
+fn table() -> Section {
+    let par = ParametricAirfoil::default();
+    let polars = [1e6, 3e6]
+        .iter()
+        .map(|&re| {
+            let alpha_rad: Vec<f64> = (-180..=180).map(|d| deg_to_rad(d as f64)).collect();
+            let c: Vec<_> = alpha_rad.iter().map(|&a| par.coefficients(a)).collect();
+            let scale = if re > 2e6 { 0.95 } else { 1.0 };
+            PolarAtRe {
+                reynolds: re,
+                cl: c.iter().map(|c| c.cl).collect(),
+                cd: c.iter().map(|c| c.cd * scale).collect(),
+                cm: vec![0.0; alpha_rad.len()],
+                alpha_rad,
+            }
+        })
+        .collect();
+    Section::Table(AirfoilTable::new("bench", polars, false).unwrap())
+}
+
+fn fig14() -> Maneuver {
+    Maneuver {
+        shaft_angle_rad: Schedule::Dip { base: deg_to_rad(4.0), depth: deg_to_rad(8.0), start_s: 0.5, down_s: 2.0, hold_s: 0.0, up_s: 2.0 },
+        ..Maneuver::steady(deg_to_rad(4.0), 36.48, deg_to_rad(6.0))
+    }
+}
+
+fn state(m: &RotorModel) -> Vec<f64> {
+    let mut x = vec![0.0; m.state_len()];
+    x[idx::OMEGA] = rpm_to_rad_s(380.0);
+    x[idx::INFLOW] = 2.1;
+    for n in 0..3 {
+        x[idx::BETA0 + n] = 0.06 + 0.01 * n as f64;
+        x[idx::BETA0 + 3 + n] = 0.3;
+    }
+    x
+}
+
+#[divan::bench(args = ["parametric", "table"])]
+fn rhs_evaluation(bencher: divan::Bencher, section: &str) {
+    let m = model(if section == "table" { table() } else { Section::Parametric(ParametricAirfoil::default()) });
+    let man = fig14();
+    let sys = RotorSystem::new(&m, &man);
+    let x = state(&m);
+    let mut dx = vec![0.0; x.len()];
+    bencher.bench_local(|| sys.rhs(black_box(0.7), black_box(&x), &mut dx));
+}
+
+#[divan::bench(args = ["parametric", "table"])]
+fn one_revolution(bencher: divan::Bencher, section: &str) {
+    let m = model(if section == "table" { table() } else { Section::Parametric(ParametricAirfoil::default()) });
+    let man = fig14();
+    let sys = RotorSystem::new(&m, &man);
+    let x0 = state(&m);
+    let h = deg_to_rad(1.0) / x0[idx::OMEGA];
+    let mut rk = Rk4::new(sys.dim());
+    bencher.bench_local(|| {
+        let mut x = x0.clone();
+        for k in 0..360 {
+            rk.step(&sys, k as f64 * h, h, &mut x);
+        }
+        black_box(x)
+    });
+}
+
+#[divan::bench(args = ["parametric", "table"], sample_count = 10)]
+fn fig14_manoeuvre_6s(bencher: divan::Bencher, section: &str) {
+    let m = model(if section == "table" { table() } else { Section::Parametric(ParametricAirfoil::default()) });
+    let man = fig14();
+    let om0 = rpm_to_rad_s(380.0);
+    let init = InitialConditions::uniform(3, om0, 0.06);
+    let spec = SimulationSpec::for_rotor_speed(6.0, om0);
+    bencher.bench_local(|| simulate(&m, &man, &init, &spec, &mut NullRecorder).unwrap().steps);
+}

@@ -28,7 +28,8 @@
 //! $F_T = \tfrac12\rho ac(\theta U_P|U_T| + U_P^2\,\mathrm{sgn}\,U_T) - \tfrac12\rho c c_{d0}U_T|U_T|$
 //! (lift parts to $B$ only); without the reverse-flow fix $|U_T|\to U_T$.
 
-use crate::airfoil::Section;
+use crate::airfoil::{AngleOfAttack, Section};
+use crate::fastmath;
 use crate::quadrature::gauss_legendre_on;
 use crate::rotor::Rotor;
 
@@ -77,6 +78,9 @@ pub struct Stations {
     pub lift_factor: Vec<f64>,
     /// Built-in twist at the station $\theta_{tw}x$, rad.
     pub twist_rad: Vec<f64>,
+    /// sin and cos of the twist (so the pitch's sine needs no trig call).
+    pub twist_sin: Vec<f64>,
+    pub twist_cos: Vec<f64>,
 }
 
 impl Stations {
@@ -92,6 +96,8 @@ impl Stations {
             weight_m: Vec::new(),
             lift_factor: Vec::new(),
             twist_rad: Vec::new(),
+            twist_sin: Vec::new(),
+            twist_cos: Vec::new(),
         };
         let mut push = |n: usize, a: f64, bb: f64, lift: f64| {
             if n == 0 || bb <= a {
@@ -102,7 +108,10 @@ impl Stations {
                 s.rho_m.push(r * (xi_k - xi));
                 s.weight_m.push(r * wk);
                 s.lift_factor.push(lift);
-                s.twist_rad.push(rotor.twist_rad * xi_k);
+                let tw = rotor.twist_rad * xi_k;
+                s.twist_rad.push(tw);
+                s.twist_sin.push(tw.sin());
+                s.twist_cos.push(tw.cos());
             }
         };
         push(n_lift, xc, b, 1.0);
@@ -203,6 +212,7 @@ pub fn blade_loads(
         AeroModel::Section(section) => {
             let re_per_u = rotor.chord_m / flow.kinematic_viscosity_m2_s;
             let small = kinematics == Kinematics::SmallAngle;
+            let (sin_th0, cos_th0) = flow.collective_rad.sin_cos();
             for k in 0..stations.len() {
                 let rho = stations.rho_m[k];
                 let ut = ut0 + rho * ut1;
@@ -212,11 +222,20 @@ pub fn blade_loads(
                     continue; // no relative wind, no load
                 }
                 let u = u2.sqrt();
-                let alpha = flow.collective_rad + stations.twist_rad[k] + up.atan2(ut);
-                let c = section.coefficients(alpha, u * re_per_u);
+                // α = θ + φ, φ = atan2(U_P, U_T); sin α, cos α by angle addition.
+                let inv_u = 1.0 / u;
+                let (sin_phi, cos_phi) = (up * inv_u, ut * inv_u);
+                let (tw_s, tw_c) = (stations.twist_sin[k], stations.twist_cos[k]);
+                let (sin_th, cos_th) = (sin_th0 * tw_c + cos_th0 * tw_s, cos_th0 * tw_c - sin_th0 * tw_s);
+                let alpha = AngleOfAttack {
+                    rad: flow.collective_rad + stations.twist_rad[k] + fastmath::atan2(up, ut),
+                    sin: sin_th * cos_phi + cos_th * sin_phi,
+                    cos: cos_th * cos_phi - sin_th * sin_phi,
+                };
+                let c = section.coefficients_at(&alpha, u * re_per_u);
                 let cl = c.cl * stations.lift_factor[k];
                 // ½ρU²c·(cl cosφ + cd sinφ) with cosφ = U_T/U, sinφ = U_P/U.
-                let q_over_u = half_rho_c * if small { ut * ut / u } else { u };
+                let q_over_u = half_rho_c * if small { ut * ut * inv_u } else { u };
                 let fp = q_over_u * (cl * ut + c.cd * up);
                 let ft = q_over_u * (cl * up - c.cd * ut);
                 let drag_power = q_over_u * u * c.cd * u;

@@ -31,8 +31,28 @@ impl Rk4 {
 
     /// Advance `x` from `t` to `t + h` in place.
     pub fn step<S: OdeSystem + ?Sized>(&mut self, sys: &S, t: f64, h: f64, x: &mut [f64]) {
-        let n = x.len();
         sys.rhs(t, x, &mut self.k1);
+        self.stages_2_to_4(sys, t, h, x);
+    }
+
+    /// As [`Rk4::step`], with the derivative at the start already known
+    /// (`dxdt0 = f(t, x)`, e.g. the end derivative of the previous step), so a
+    /// step costs three new evaluations; on return `dxdt0` holds f(t + h, x).
+    pub fn step_known_start<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &S,
+        t: f64,
+        h: f64,
+        x: &mut [f64],
+        dxdt0: &mut [f64],
+    ) {
+        self.k1.copy_from_slice(dxdt0);
+        self.stages_2_to_4(sys, t, h, x);
+        sys.rhs(t + h, x, dxdt0);
+    }
+
+    fn stages_2_to_4<S: OdeSystem + ?Sized>(&mut self, sys: &S, t: f64, h: f64, x: &mut [f64]) {
+        let n = x.len();
         for i in 0..n {
             self.tmp[i] = x[i] + 0.5 * h * self.k1[i];
         }

@@ -16,6 +16,7 @@
 //! - [`quadrature`]: Gauss–Legendre; [`aero`]: blade-element loads (§5).
 //! - [`inflow`]: Glauert / Pitt–Peters (§6).
 //! - [`dynamics`]: flapping (§3) + rotor speed (§4) as an ODE system.
+//! - [`fastmath`]: a fast atan2 for the hot loop.
 //! - [`integrate`]: RK4; [`roots`]: Brent; [`schedule`]: manoeuvre inputs.
 //! - [`simulate`]: the time-domain driver; [`harmonics`]: flap harmonics.
 //! - [`oracle`]: closed-form reference results (§10) for tests and users.
@@ -24,6 +25,7 @@ pub mod aero;
 pub mod airfoil;
 pub mod atmosphere;
 pub mod dynamics;
+pub mod fastmath;
 pub mod harmonics;
 pub mod inflow;
 pub mod integrate;

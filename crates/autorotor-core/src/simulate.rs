@@ -114,12 +114,20 @@ pub struct AzimuthCrossing {
 pub trait Recorder {
     fn record(&mut self, record: &Record);
     fn crossing(&mut self, _crossing: &AzimuthCrossing) {}
+    /// Whether records are wanted at all (if not, the driver skips the
+    /// output evaluations).
+    fn wants_records(&self) -> bool {
+        true
+    }
 }
 
 /// A recorder that keeps nothing.
 pub struct NullRecorder;
 impl Recorder for NullRecorder {
     fn record(&mut self, _record: &Record) {}
+    fn wants_records(&self) -> bool {
+        false
+    }
 }
 
 /// An extreme value and when it happened.
@@ -302,13 +310,15 @@ pub fn simulate(
 
     let initial_state = x.clone();
     let mut t = 0.0;
-    let mut eval = sys.evaluate(t, &x);
-    recorder.record(&Record {
-        t_s: t,
-        state: &x,
-        inputs: sys.inputs(t),
-        evaluation: &eval,
-    });
+    let recording = recorder.wants_records();
+    if recording {
+        recorder.record(&Record {
+            t_s: t,
+            state: &x,
+            inputs: sys.inputs(t),
+            evaluation: &sys.evaluate(t, &x),
+        });
+    }
     let mut summary = Summary {
         steps: 0,
         final_time_s: 0.0,
@@ -323,7 +333,7 @@ pub fn simulate(
     let mut prev = x.clone();
     let mut prev_dx = vec![0.0; x.len()];
     let mut dx = vec![0.0; x.len()];
-    sys.rhs(t, &x, &mut prev_dx);
+    sys.rhs(t, &x, &mut dx);
     let end = spec.duration_s;
     let mut step = 0usize;
     while t < end * (1.0 - 1e-14) {
@@ -332,23 +342,24 @@ pub fn simulate(
             h = end - t;
         }
         prev.copy_from_slice(&x);
-        rk.step(&sys, t, h, &mut x);
+        prev_dx.copy_from_slice(&dx);
+        // dx = f(t, x) on entry; f(t + h, x_new) on return (reused next step).
+        rk.step_known_start(&sys, t, h, &mut x, &mut dx);
         let t_new = if t + h >= end * (1.0 - 1e-12) { end } else { t + h };
-        update_quasi_static(&sys, t_new, &mut x, &mut window)?;
+        if update_quasi_static(&sys, t_new, &mut x, &mut window)? {
+            sys.rhs(t_new, &x, &mut dx); // v_i changed between steps
+        }
         check_finite(&x, t_new, b)?;
         step += 1;
-        sys.rhs(t_new, &x, &mut dx);
         report_crossings(&sys, t, h, &prev, &prev_dx, &x, &dx, recorder);
-        prev_dx.copy_from_slice(&dx);
         t = t_new;
         track_extremes(&mut summary, model, t, &x);
-        if step % spec.output_every_steps.max(1) == 0 || t >= end {
-            eval = sys.evaluate(t, &x);
+        if recording && (step % spec.output_every_steps.max(1) == 0 || t >= end) {
             recorder.record(&Record {
                 t_s: t,
                 state: &x,
                 inputs: sys.inputs(t),
-                evaluation: &eval,
+                evaluation: &sys.evaluate(t, &x),
             });
         }
     }
@@ -358,21 +369,22 @@ pub fn simulate(
     Ok(summary)
 }
 
+/// Quasi-static inflow update after a step; returns whether v_i was updated.
 fn update_quasi_static(
     sys: &RotorSystem,
     t_s: f64,
     x: &mut [f64],
     window: &mut ThrustWindow,
-) -> Result<(), SimulationError> {
+) -> Result<bool, SimulationError> {
     if sys.model.options.inflow != InflowModel::QuasiStatic || sys.model.atmosphere.density_kg_m3 <= 0.0 {
-        return Ok(());
+        return Ok(false);
     }
     window.push(sys.evaluate(t_s, x).total.thrust_n);
     let u = sys.inputs(t_s);
     let v = solve_glauert(&sys.disk_flow(&u), sys.thrust_per_2rho_a(window.mean()), x[idx::INFLOW])
         .map_err(|source| SimulationError::Inflow { t_s, source })?;
     x[idx::INFLOW] = v;
-    Ok(())
+    Ok(true)
 }
 
 fn check_finite(x: &[f64], t_s: f64, blades: usize) -> Result<(), SimulationError> {

@@ -44,6 +44,24 @@ pub enum AirfoilError {
     },
 }
 
+/// An angle of attack with its sine and cosine (the blade element has them
+/// from the velocity components at no cost; parametric post-stall models use them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AngleOfAttack {
+    /// α, rad, any finite angle (wrapped by the section).
+    pub rad: f64,
+    pub sin: f64,
+    pub cos: f64,
+}
+
+impl AngleOfAttack {
+    /// From the angle alone (computes sin and cos).
+    pub fn new(rad: f64) -> Self {
+        let (sin, cos) = rad.sin_cos();
+        AngleOfAttack { rad, sin, cos }
+    }
+}
+
 /// A blade section: either tabulated or parametric. An enum, not a trait
 /// object, so the hot loop dispatches statically.
 #[derive(Clone, Debug)]
@@ -57,9 +75,15 @@ impl Section {
     /// to (−π, π]) and Reynolds number `reynolds`.
     #[inline]
     pub fn coefficients(&self, alpha_rad: f64, reynolds: f64) -> Coefficients {
+        self.coefficients_at(&AngleOfAttack::new(alpha_rad), reynolds)
+    }
+
+    /// As [`Section::coefficients`], with sin α and cos α supplied (hot path).
+    #[inline]
+    pub fn coefficients_at(&self, alpha: &AngleOfAttack, reynolds: f64) -> Coefficients {
         match self {
-            Section::Parametric(p) => p.coefficients(alpha_rad),
-            Section::Table(t) => t.coefficients(alpha_rad, reynolds),
+            Section::Parametric(p) => p.coefficients_at(alpha),
+            Section::Table(t) => t.coefficients(alpha.rad, reynolds),
         }
     }
 

@@ -10,7 +10,7 @@
 //! $a = 5.73$/rad, stall at 0.26 rad, $c_d = 0.0087 - 0.0216|\alpha| + 0.4\alpha^2$.
 //! The lift drop at stall is a discontinuity, as in that reference model.
 
-use super::Coefficients;
+use super::{AngleOfAttack, Coefficients};
 use crate::units::wrap_pi;
 
 /// Linear lift, quadratic drag polar, flat plate beyond stall.
@@ -45,9 +45,14 @@ impl Default for ParametricAirfoil {
 
 impl ParametricAirfoil {
     /// Coefficients at any finite angle of attack.
-    #[inline]
     pub fn coefficients(&self, alpha_rad: f64) -> Coefficients {
-        let a = wrap_pi(alpha_rad);
+        self.coefficients_at(&AngleOfAttack::new(alpha_rad))
+    }
+
+    /// Coefficients with sin α, cos α supplied.
+    #[inline]
+    pub fn coefficients_at(&self, alpha: &AngleOfAttack) -> Coefficients {
+        let a = wrap_pi(alpha.rad);
         let abs_a = a.abs();
         if abs_a <= self.stall_rad {
             Coefficients {
@@ -56,7 +61,7 @@ impl ParametricAirfoil {
                 cm: 0.0,
             }
         } else {
-            let (s, c) = a.sin_cos();
+            let (s, c) = (alpha.sin, alpha.cos);
             Coefficients {
                 cl: self.cd90 * s * c,
                 cd: self.cd0 + self.cd90 * s * s,

@@ -1,0 +1,283 @@
+//! The configuration as the user writes it: every key optional, unknown keys
+//! rejected (`deny_unknown_fields`), units in the key names (degrees, rpm).
+//! Nothing is checked here beyond TOML types; [`super::resolve`] fills in
+//! defaults and preset values and checks ranges.
+
+use std::fmt;
+
+use serde::de::{self, MapAccess, SeqAccess, Visitor};
+use serde::{Deserialize, Deserializer};
+
+/// The whole file.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawConfig {
+    pub preset: Option<String>,
+    #[serde(default)]
+    pub rotor: RawRotor,
+    #[serde(default)]
+    pub airfoil: RawAirfoil,
+    #[serde(default)]
+    pub atmosphere: RawAtmosphere,
+    #[serde(default)]
+    pub model: RawModel,
+    #[serde(default)]
+    pub numerics: RawNumerics,
+    #[serde(default)]
+    pub initial: RawInitial,
+    #[serde(default)]
+    pub maneuver: RawManeuver,
+}
+
+/// `[rotor]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRotor {
+    pub blades: Option<i64>,
+    pub radius_m: Option<f64>,
+    pub chord_m: Option<f64>,
+    pub root_cutout_m: Option<f64>,
+    pub hinge_offset_m: Option<f64>,
+    pub twist_deg: Option<f64>,
+    pub tip_loss: Option<f64>,
+    pub flap_inertia_kg_m2: Option<f64>,
+    pub blade_weight_moment_nm: Option<f64>,
+    pub blade_mass_kg: Option<f64>,
+    pub polar_inertia_kg_m2: Option<f64>,
+    pub pivot_distance_m: Option<f64>,
+    pub rotation: Option<Rotation>,
+    pub flap_stops: Option<bool>,
+    pub flap_stop_up_deg: Option<f64>,
+    pub flap_stop_down_deg: Option<f64>,
+    pub flap_stop_stiffness_nm_rad: Option<f64>,
+    pub flap_stop_damping_nm_s_rad: Option<f64>,
+}
+
+/// Direction of rotation seen from above.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Rotation {
+    Ccw,
+    Cw,
+}
+
+/// `[airfoil]`: one struct for the three kinds; keys that do not belong to
+/// the chosen kind are rejected in [`super::resolve`].
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAirfoil {
+    pub kind: Option<AirfoilKind>,
+    pub lift_slope_per_rad: Option<f64>,
+    pub stall_deg: Option<f64>,
+    pub cd0: Option<f64>,
+    pub cd1_per_rad: Option<f64>,
+    pub cd2_per_rad2: Option<f64>,
+    pub cd90: Option<f64>,
+    pub files: Option<Vec<RawAirfoilFile>>,
+    pub mirror: Option<bool>,
+    pub reverse_flow_fix: Option<bool>,
+}
+
+/// Section model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AirfoilKind {
+    Parametric,
+    Table,
+    Linear,
+}
+
+/// One polar file of `airfoil.files`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAirfoilFile {
+    pub path: Option<String>,
+    pub re: Option<f64>,
+}
+
+/// `[atmosphere]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAtmosphere {
+    pub altitude_m: Option<f64>,
+    pub density_kg_m3: Option<f64>,
+    pub kinematic_viscosity_m2_s: Option<f64>,
+}
+
+/// `[model]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawModel {
+    pub flap_equation: Option<FlapEquation>,
+    pub rotor_speed_equation: Option<RotorSpeedEquation>,
+    pub inflow: Option<Inflow>,
+    pub induced_velocity_m_s: Option<f64>,
+    pub kinematics: Option<Kinematics>,
+    pub gravity: Option<bool>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FlapEquation {
+    Full,
+    Simple,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RotorSpeedEquation {
+    Full,
+    Simple,
+    Fixed,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Inflow {
+    PittPeters,
+    QuasiStatic,
+    Prescribed,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Kinematics {
+    Exact,
+    SmallAngle,
+}
+
+/// `[numerics]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawNumerics {
+    pub step_deg: Option<f64>,
+    pub min_rotor_speed_rpm: Option<f64>,
+    pub max_step_s: Option<f64>,
+    pub lift_points: Option<i64>,
+    pub tip_points: Option<i64>,
+    pub output_every_steps: Option<i64>,
+    pub settle_revs: Option<i64>,
+}
+
+/// `[initial]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawInitial {
+    pub rotor_speed_rpm: Option<f64>,
+    pub rotor_speed_rad_s: Option<f64>,
+    pub azimuth_deg: Option<f64>,
+    pub flap_deg: Option<PerBlade>,
+    pub flap_rate_deg_s: Option<PerBlade>,
+    pub induced_velocity_m_s: Option<f64>,
+}
+
+/// A number for all blades, or one number per blade.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PerBlade {
+    All(f64),
+    Each(Vec<f64>),
+}
+
+impl<'de> Deserialize<'de> for PerBlade {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = PerBlade;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a number (all blades) or an array of numbers (one per blade)")
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<PerBlade, E> {
+                Ok(PerBlade::All(v))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<PerBlade, E> {
+                Ok(PerBlade::All(v as f64))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<PerBlade, E> {
+                Ok(PerBlade::All(v as f64))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<PerBlade, A::Error> {
+                Vec::<f64>::deserialize(de::value::SeqAccessDeserializer::new(seq))
+                    .map(PerBlade::Each)
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// `[maneuver]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawManeuver {
+    pub duration_s: Option<f64>,
+    pub shaft_angle_deg: Option<RawSchedule>,
+    pub airspeed_m_s: Option<RawSchedule>,
+    pub collective_deg: Option<RawSchedule>,
+    pub external_torque_nm: Option<RawSchedule>,
+}
+
+/// A manoeuvre input: a number (constant) or a table (`t_s`/`values`, or `dip`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum RawSchedule {
+    Constant(f64),
+    Shaped(RawShape),
+}
+
+/// The table form of a schedule; which keys may be combined is checked in
+/// [`super::resolve`].
+#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawShape {
+    pub t_s: Option<Vec<f64>>,
+    pub values: Option<Vec<f64>>,
+    pub interpolation: Option<Interpolation>,
+    pub dip: Option<RawDip>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Interpolation {
+    Linear,
+    Smooth,
+}
+
+/// `dip = { base, depth, start_s, down_s, hold_s, up_s }`.
+#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDip {
+    pub base: Option<f64>,
+    pub depth: Option<f64>,
+    pub start_s: Option<f64>,
+    pub down_s: Option<f64>,
+    pub hold_s: Option<f64>,
+    pub up_s: Option<f64>,
+}
+
+impl<'de> Deserialize<'de> for RawSchedule {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = RawSchedule;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str(
+                    "a number (constant), a table { t_s = [...], values = [...], \
+                     interpolation = \"linear\" | \"smooth\" } or { dip = { base, depth, \
+                     start_s, down_s, hold_s, up_s } }",
+                )
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<RawSchedule, E> {
+                Ok(RawSchedule::Constant(v))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<RawSchedule, E> {
+                Ok(RawSchedule::Constant(v as f64))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<RawSchedule, E> {
+                Ok(RawSchedule::Constant(v as f64))
+            }
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<RawSchedule, A::Error> {
+                RawShape::deserialize(de::value::MapAccessDeserializer::new(map))
+                    .map(RawSchedule::Shaped)
+            }
+        }
+        d.deserialize_any(V)
+    }
+}

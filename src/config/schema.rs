@@ -1,0 +1,219 @@
+//! What each configuration key means: its unit and valid range, for error
+//! messages and help. One table, so every message describes a key the same way.
+
+/// Description of one key.
+#[derive(Clone, Copy, Debug)]
+pub struct KeyInfo {
+    /// Dotted path (schedule sub-keys are described generically).
+    pub path: &'static str,
+    /// What it is.
+    pub what: &'static str,
+    /// Unit ("" for dimensionless, enums, integers and flags).
+    pub unit: &'static str,
+    /// Valid values, in words.
+    pub range: &'static str,
+}
+
+const fn k(
+    path: &'static str,
+    what: &'static str,
+    unit: &'static str,
+    range: &'static str,
+) -> KeyInfo {
+    KeyInfo {
+        path,
+        what,
+        unit,
+        range,
+    }
+}
+
+/// Every key of the configuration.
+pub const KEYS: &[KeyInfo] = &[
+    k("preset", "rotor preset", "", "one of model-3ft, lock-townend-6ft, prototype-30ft (see `autorotor presets`)"),
+    k("rotor.blades", "number of blades b", "", "an integer 1 to 20"),
+    k("rotor.radius_m", "rotor radius R", "m", "> 0 and < 100 m"),
+    k("rotor.chord_m", "blade chord c", "m", "> 0 and < rotor.radius_m"),
+    k("rotor.root_cutout_m", "root cutout r_c (no loads inboard)", "m", "≥ rotor.hinge_offset_m and < rotor.tip_loss · rotor.radius_m"),
+    k("rotor.hinge_offset_m", "flapping hinge offset e", "m", "≥ 0 and < rotor.radius_m"),
+    k("rotor.twist_deg", "linear twist θ_tw, θ(x) = θ0 + θ_tw·x", "deg", "> −90° and < 90°"),
+    k("rotor.tip_loss", "tip-loss factor B (no lift outboard of B·R)", "", "> 0 and ≤ 1"),
+    k("rotor.flap_inertia_kg_m2", "blade flap inertia about the hinge I_h", "kg·m²", "> 0"),
+    k("rotor.blade_weight_moment_nm", "blade weight moment about the hinge W·d_CM", "N·m", "≥ 0"),
+    k("rotor.blade_mass_kg", "blade mass M_b from hinge to tip (default: uniform blade 3·I_h/(R−e)²)", "kg", "≥ 0"),
+    k("rotor.polar_inertia_kg_m2", "rotor polar inertia I_p (hub + blades at β = 0)", "kg·m²", "at least the blades' own polar inertia b·J(0) (hub inertia ≥ 0)"),
+    k("rotor.pivot_distance_m", "pivot distance l below the hub", "m", "|l| < 10 · rotor.radius_m"),
+    k("rotor.rotation", "direction of rotation seen from above", "", "\"ccw\" or \"cw\""),
+    k("rotor.flap_stops", "flap stops on or off (default: on when a stop angle is given or the preset has stops)", "", "true or false"),
+    k("rotor.flap_stop_up_deg", "upper flap stop", "deg", "> 0° and ≤ 90°"),
+    k("rotor.flap_stop_down_deg", "lower (droop) flap stop", "deg", "≥ −90° and < 0°"),
+    k("rotor.flap_stop_stiffness_nm_rad", "flap-stop contact stiffness (default I_h·(8·Ω0)²)", "N·m/rad", "> 0"),
+    k("rotor.flap_stop_damping_nm_s_rad", "flap-stop contact damping (default 2·0.5·I_h·8·Ω0)", "N·m·s/rad", "≥ 0"),
+    k("airfoil.kind", "section model", "", "\"parametric\", \"table\" or \"linear\""),
+    k("airfoil.lift_slope_per_rad", "lift-curve slope a", "1/rad", "> 0 and ≤ 20 /rad"),
+    k("airfoil.stall_deg", "stall angle of the parametric section", "deg", "> 0° and ≤ 90°"),
+    k("airfoil.cd0", "drag polar constant term c_d0", "", "≥ 0 and ≤ 2"),
+    k("airfoil.cd1_per_rad", "drag polar coefficient of |α|", "1/rad", "|c_d1| ≤ 100 /rad"),
+    k("airfoil.cd2_per_rad2", "drag polar coefficient of α²", "1/rad²", "|c_d2| ≤ 100 /rad²"),
+    k("airfoil.cd90", "flat-plate drag coefficient at 90°", "", "≥ 0 and ≤ 10"),
+    k("airfoil.files", "polar CSV files", "", "a non-empty array of { path = \"…\", re = … }"),
+    k("airfoil.files.path", "polar CSV file, relative to the config file's directory", "", "an existing, readable file"),
+    k("airfoil.files.re", "Reynolds number of the file's polar (omit when the file has a `re` column)", "", "> 0"),
+    k("airfoil.mirror", "mirror data given for 0–180° onto −180–0° (symmetric section)", "", "true or false"),
+    k("airfoil.reverse_flow_fix", "linear aerodynamics: use |U_T| in reverse flow", "", "true or false"),
+    k("atmosphere.altitude_m", "ISA altitude", "m", "−1000 m to 20000 m"),
+    k("atmosphere.density_kg_m3", "air density ρ", "kg/m³", "> 0 and ≤ 10 kg/m³"),
+    k("atmosphere.kinematic_viscosity_m2_s", "kinematic viscosity ν", "m²/s", "> 0 and ≤ 1 m²/s"),
+    k("model.flap_equation", "flapping equation", "", "\"full\" or \"simple\""),
+    k("model.rotor_speed_equation", "rotor-speed equation", "", "\"full\", \"simple\" or \"fixed\""),
+    k("model.inflow", "inflow model", "", "\"pitt-peters\", \"quasi-static\" or \"prescribed\""),
+    k("model.induced_velocity_m_s", "prescribed induced velocity v_i, positive down (only with inflow = \"prescribed\")", "m/s", "|v_i| ≤ 1000 m/s"),
+    k("model.kinematics", "blade kinematics", "", "\"exact\" or \"small-angle\""),
+    k("model.gravity", "include gravity", "", "true or false"),
+    k("numerics.step_deg", "azimuth step Δψ per time step", "deg", "≥ 0.001° and ≤ 10°"),
+    k("numerics.min_rotor_speed_rpm", "Ω_min in Δt = Δψ / max(|Ω|, Ω_min)", "rpm", "> 0"),
+    k("numerics.max_step_s", "upper bound on the time step", "s", "> 0"),
+    k("numerics.lift_points", "Gauss points on [x_c, B]", "", "an integer 2 to 200"),
+    k("numerics.tip_points", "Gauss points on [B, 1]", "", "an integer 0 to 50"),
+    k("numerics.output_every_steps", "write every n-th step to history.csv", "", "an integer 1 to 1000000"),
+    k("numerics.settle_revs", "revolutions at fixed rotor speed and frozen inputs before t = 0", "", "an integer 0 to 10000"),
+    k("initial.rotor_speed_rpm", "initial rotor speed Ω0 (give this or initial.rotor_speed_rad_s)", "rpm", "finite, with tip speed |Ω0|·R ≤ 1500 m/s"),
+    k("initial.rotor_speed_rad_s", "initial rotor speed Ω0 (give this or initial.rotor_speed_rpm)", "rad/s", "finite, with tip speed |Ω0|·R ≤ 1500 m/s"),
+    k("initial.azimuth_deg", "initial azimuth of blade 1 (0° downwind)", "deg", "−360° to 360°"),
+    k("initial.flap_deg", "initial flap angle: a number (all blades) or one per blade", "deg", "> −90° and < 90°"),
+    k("initial.flap_rate_deg_s", "initial flap rate: a number (all blades) or one per blade", "deg/s", "|β̇| ≤ 1e6 deg/s"),
+    k("initial.induced_velocity_m_s", "initial induced velocity (default: solved from Glauert)", "m/s", "|v_i| ≤ 1000 m/s"),
+    k("maneuver.duration_s", "simulated time after settling", "s", "> 0 and ≤ 100000 s"),
+    k("maneuver.shaft_angle_deg", "shaft angle of attack α_s(t), positive aft tilt", "deg", "> −90° and < 90°"),
+    k("maneuver.airspeed_m_s", "airspeed V(t)", "m/s", "≥ 0 and ≤ 1000 m/s"),
+    k("maneuver.collective_deg", "collective pitch θ0(t)", "deg", "> −90° and < 90°"),
+    k("maneuver.external_torque_nm", "external shaft torque Q_ext(t), prerotator > 0, friction < 0", "N·m", "|Q_ext| ≤ 1e9 N·m"),
+];
+
+/// Sub-keys of a schedule table (`maneuver.<input>.…`).
+const SCHEDULE_KEYS: &[KeyInfo] = &[
+    k("t_s", "knot times of the table", "s", "finite and strictly increasing"),
+    k("values", "values at the knots", "", ""),
+    k("interpolation", "interpolation between knots", "", "\"linear\" or \"smooth\""),
+    k("dip", "dip shape", "", "a table { base, depth, start_s, down_s, hold_s, up_s }"),
+    k("dip.base", "value before and after the dip", "", ""),
+    k("dip.depth", "depth of the dip below base", "", ""),
+    k("dip.start_s", "start time of the dip", "s", "finite"),
+    k("dip.down_s", "duration of the way down", "s", "≥ 0 s, with down_s + up_s > 0"),
+    k("dip.hold_s", "duration at the bottom", "s", "≥ 0 s"),
+    k("dip.up_s", "duration of the way back up", "s", "≥ 0 s, with down_s + up_s > 0"),
+];
+
+/// Strip array indices: `initial.flap_deg[2]` → `initial.flap_deg`.
+fn without_indices(path: &str) -> String {
+    let mut out = String::with_capacity(path.len());
+    let mut depth = 0usize;
+    for c in path.chars() {
+        match c {
+            '[' => depth += 1,
+            ']' => depth = depth.saturating_sub(1),
+            c if depth == 0 => out.push(c),
+            _ => {}
+        }
+    }
+    out
+}
+
+/// The description of a key (array indices ignored; schedule sub-keys take
+/// the unit and range of their schedule where they are values).
+pub fn info(path: &str) -> Option<KeyInfo> {
+    let path = without_indices(path);
+    if let Some(found) = KEYS.iter().find(|i| i.path == path) {
+        return Some(*found);
+    }
+    let rest = path.strip_prefix("maneuver.")?;
+    let (input, sub) = rest.split_once('.')?;
+    let parent = KEYS.iter().find(|i| i.path == format!("maneuver.{input}"))?;
+    let sub_info = SCHEDULE_KEYS.iter().find(|i| i.path == sub)?;
+    let mut out = *sub_info;
+    if matches!(sub, "values" | "dip.base" | "dip.depth") {
+        out.unit = parent.unit;
+        out.range = if sub == "values" { parent.range } else { "" };
+    }
+    Some(out)
+}
+
+/// "rotor radius R, in m; valid: > 0 and < 100 m" (or a plain note for keys
+/// not in the table).
+pub fn describe(path: &str) -> String {
+    match info(path) {
+        Some(i) => {
+            let mut s = format!("{path}: {}", i.what);
+            if !i.unit.is_empty() {
+                s.push_str(&format!(", in {}", i.unit));
+            }
+            if !i.range.is_empty() {
+                s.push_str(&format!("; valid: {}", i.range));
+            }
+            s
+        }
+        None => format!("{path}: see the key reference in `autorotor simulate --help`"),
+    }
+}
+
+/// Edit distance (Levenshtein) between two short strings.
+fn distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = Vec::with_capacity(b.len() + 1);
+        cur.push(i + 1);
+        for (j, cb) in b.iter().enumerate() {
+            let sub = prev.get(j).copied().unwrap_or(0) + usize::from(ca != *cb);
+            let del = prev.get(j + 1).copied().unwrap_or(0) + 1;
+            let ins = cur.get(j).copied().unwrap_or(0) + 1;
+            cur.push(sub.min(del).min(ins));
+        }
+        prev = cur;
+    }
+    prev.last().copied().unwrap_or(0)
+}
+
+/// The candidate closest to `word`, if it is close enough to be a typo.
+pub fn closest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    let limit = (word.chars().count() / 3).max(2);
+    candidates
+        .into_iter()
+        .map(|c| (distance(word, c), c))
+        .filter(|(d, _)| *d <= limit)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, c)| c)
+}
+
+/// Full paths of every key whose last segment is `name` (for a key put in
+/// the wrong table).
+pub fn paths_ending_with(name: &str) -> Vec<&'static str> {
+    KEYS.iter()
+        .map(|i| i.path)
+        .filter(|p| p.rsplit('.').next() == Some(name) && p.contains('.'))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lookups() {
+        assert_eq!(info("rotor.radius_m").unwrap().unit, "m");
+        assert_eq!(info("initial.flap_deg[2]").unwrap().unit, "deg");
+        let v = info("maneuver.shaft_angle_deg.values[1]").unwrap();
+        assert_eq!(v.unit, "deg");
+        assert_eq!(info("maneuver.airspeed_m_s.dip.down_s").unwrap().unit, "s");
+        assert!(info("rotor.nope").is_none());
+        assert!(describe("rotor.radius_m").contains("> 0 and < 100 m"));
+    }
+
+    #[test]
+    fn suggestions() {
+        assert_eq!(closest("radus_m", ["radius_m", "chord_m"]), Some("radius_m"));
+        assert_eq!(closest("manoeuvre", ["maneuver", "rotor"]), Some("maneuver"));
+        assert_eq!(closest("zzz", ["radius_m"]), None);
+        assert_eq!(paths_ending_with("radius_m"), vec!["rotor.radius_m"]);
+    }
+}

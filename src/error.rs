@@ -1,0 +1,214 @@
+//! Error types of the command-line layer and their exit codes.
+//!
+//! | exit code | meaning |
+//! |---|---|
+//! | 0 | success |
+//! | 1 | numerical failure: the simulation stopped ([`SimulationError`], or a run-away rotor) |
+//! | 2 | bad input (configuration, command line) or an I/O error |
+//!
+//! Configuration errors are [`miette`] diagnostics that point at the offending
+//! line of the file: [`ConfigError`] carries the source text, a labelled span
+//! and a help line.
+
+use std::fmt;
+use std::ops::Range;
+use std::process::ExitCode;
+
+use autorotor_core::simulate::SimulationError;
+use miette::{Diagnostic, LabeledSpan, NamedSource, SourceCode};
+
+use crate::source::ConfigSource;
+
+/// A problem with the configuration (or an airfoil file it names), located
+/// in a source text.
+#[derive(Debug)]
+pub struct ConfigError {
+    /// The one-line message; names the key, and the line when there is one.
+    pub message: String,
+    /// Text under the label at the span.
+    pub label: String,
+    /// Byte span in `source` (zero length for "here").
+    pub span: Option<Range<usize>>,
+    /// The file the span refers to (the config, or an airfoil table).
+    pub source: Option<NamedSource<String>>,
+    /// What the key is and how to fix it.
+    pub help: Option<String>,
+}
+
+impl ConfigError {
+    /// An error about `key`, located at `span` in `src`. The message reads
+    /// "`key` (line N): what".
+    pub fn at(
+        src: &ConfigSource,
+        span: Option<Range<usize>>,
+        key: &str,
+        what: impl Into<String>,
+        label: impl Into<String>,
+    ) -> ConfigError {
+        let what = what.into();
+        let message = match &span {
+            Some(s) => {
+                let (line, col) = src.line_col(s.start);
+                if key.is_empty() {
+                    format!("line {line}, column {col}: {what}")
+                } else {
+                    format!("{key} (line {line}, column {col}): {what}")
+                }
+            }
+            None if key.is_empty() => what,
+            None => format!("{key}: {what}"),
+        };
+        ConfigError {
+            message,
+            label: label.into(),
+            span,
+            source: Some(NamedSource::new(&src.name, src.text.clone()).with_language("TOML")),
+            help: None,
+        }
+    }
+
+    /// Add or replace the help line.
+    pub fn with_help(mut self, help: impl Into<String>) -> ConfigError {
+        self.help = Some(help.into());
+        self
+    }
+
+    /// Append a sentence to the help line.
+    pub fn add_help(mut self, more: impl AsRef<str>) -> ConfigError {
+        let more = more.as_ref();
+        self.help = Some(match self.help.take() {
+            Some(h) => format!("{h}\n{more}"),
+            None => more.to_string(),
+        });
+        self
+    }
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for ConfigError {}
+
+impl Diagnostic for ConfigError {
+    fn code<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
+        Some(Box::new("autorotor::config"))
+    }
+
+    fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
+        self.help
+            .as_ref()
+            .map(|h| Box::new(h) as Box<dyn fmt::Display>)
+    }
+
+    fn source_code(&self) -> Option<&dyn SourceCode> {
+        match (&self.source, &self.span) {
+            (Some(s), Some(_)) => Some(s as &dyn SourceCode),
+            _ => None,
+        }
+    }
+
+    fn labels(&self) -> Option<Box<dyn Iterator<Item = LabeledSpan> + '_>> {
+        let span = self.span.as_ref()?;
+        self.source.as_ref()?;
+        let label = LabeledSpan::new_with_span(
+            Some(self.label.clone()),
+            (span.start, span.end.saturating_sub(span.start)),
+        );
+        Some(Box::new(std::iter::once(label)))
+    }
+}
+
+/// Everything that can stop a command, with its exit code.
+#[derive(Debug, thiserror::Error)]
+pub enum AppError {
+    /// Bad configuration (exit code 2).
+    #[error(transparent)]
+    Config(Box<ConfigError>),
+    /// A file could not be read or written (exit code 2).
+    #[error("{what}: {source}")]
+    Io {
+        what: String,
+        #[source]
+        source: std::io::Error,
+    },
+    /// Bad use of the command line beyond what clap checks (exit code 2).
+    #[error("{0}")]
+    Usage(String),
+    /// The simulation failed numerically (exit code 1).
+    #[error("the simulation failed: {0}")]
+    Simulation(#[source] SimulationError),
+    /// The run was stopped because it ran away (exit code 1).
+    #[error("the simulation was stopped: {0}")]
+    Runaway(String),
+    /// A bug: the simulation thread ended without a result (exit code 101).
+    #[error("internal error: {0}")]
+    Internal(String),
+}
+
+impl AppError {
+    /// The process exit code for this error (see the module docs).
+    pub fn exit_code(&self) -> ExitCode {
+        ExitCode::from(match self {
+            AppError::Config(_) | AppError::Io { .. } | AppError::Usage(_) => 2,
+            AppError::Simulation(_) | AppError::Runaway(_) => 1,
+            AppError::Internal(_) => 101,
+        })
+    }
+
+    /// An I/O error with what was being done.
+    pub fn io(what: impl Into<String>, source: std::io::Error) -> AppError {
+        AppError::Io {
+            what: what.into(),
+            source,
+        }
+    }
+}
+
+impl From<ConfigError> for AppError {
+    fn from(e: ConfigError) -> AppError {
+        AppError::Config(Box::new(e))
+    }
+}
+
+impl Diagnostic for AppError {
+    fn code<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
+        match self {
+            AppError::Config(e) => e.code(),
+            AppError::Io { .. } => Some(Box::new("autorotor::io")),
+            AppError::Usage(_) => Some(Box::new("autorotor::usage")),
+            AppError::Simulation(_) | AppError::Runaway(_) => {
+                Some(Box::new("autorotor::simulation"))
+            }
+            AppError::Internal(_) => Some(Box::new("autorotor::internal")),
+        }
+    }
+
+    fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
+        match self {
+            AppError::Config(e) => e.help(),
+            AppError::Simulation(_) | AppError::Runaway(_) => Some(Box::new(
+                "the outputs written so far are in the output directory; a smaller \
+                 numerics.step_deg, a different [initial] state or milder [maneuver] inputs \
+                 may help (exit code 1)",
+            )),
+            _ => None,
+        }
+    }
+
+    fn source_code(&self) -> Option<&dyn SourceCode> {
+        match self {
+            AppError::Config(e) => e.source_code(),
+            _ => None,
+        }
+    }
+
+    fn labels(&self) -> Option<Box<dyn Iterator<Item = LabeledSpan> + '_>> {
+        match self {
+            AppError::Config(e) => e.labels(),
+            _ => None,
+        }
+    }
+}

@@ -1,0 +1,176 @@
+//! Deterministic number and string formatting for the output files.
+//!
+//! Every number is written as the **shortest decimal that reads back to the
+//! same `f64`** (Rust's `Display`/`LowerExp`, which are exact round-trip
+//! formats), in plain notation for magnitudes in [1e-5, 1e15) and in
+//! scientific notation outside. The same value always gives the same text,
+//! so the same input gives byte-identical files.
+
+/// A number for a CSV cell: empty for a non-finite value (never "NaN"/"inf").
+pub fn csv_num(v: f64) -> String {
+    if !v.is_finite() {
+        return String::new();
+    }
+    shortest(v)
+}
+
+/// An optional number for a CSV cell (`None` → empty).
+pub fn csv_opt(v: Option<f64>) -> String {
+    v.map_or_else(String::new, csv_num)
+}
+
+/// Shortest round-trip text of a finite number; −0 is written as 0.
+fn shortest(v: f64) -> String {
+    if v == 0.0 {
+        return "0".to_string();
+    }
+    let a = v.abs();
+    if (1e-5..1e15).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// A float as a TOML literal that reads back to exactly `v` (always with a
+/// decimal point or exponent, so it stays a TOML float). Non-finite values
+/// are written as TOML's `nan`/`inf` (never produced by a validated config).
+pub fn toml_float(v: f64) -> String {
+    if v.is_nan() {
+        return "nan".to_string();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "inf" } else { "-inf" }.to_string();
+    }
+    let s = shortest(v);
+    if s.contains(['.', 'e', 'E']) {
+        s
+    } else {
+        format!("{s}.0")
+    }
+}
+
+/// A TOML basic string literal.
+pub fn toml_string(s: &str) -> String {
+    let mut out = String::with_capacity(s.len() + 2);
+    out.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if (c as u32) < 0x20 || c as u32 == 0x7f => {
+                out.push_str(&format!("\\u{:04X}", c as u32));
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// The next representable `f64` towards +∞ (`f64::next_up`, kept local for
+/// the crate's minimum Rust version).
+fn next_up(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        return x;
+    }
+    if x == 0.0 {
+        return f64::from_bits(1);
+    }
+    let bits = x.to_bits();
+    f64::from_bits(if x > 0.0 { bits + 1 } else { bits - 1 })
+}
+
+/// The next representable `f64` towards −∞.
+fn next_down(x: f64) -> f64 {
+    -next_up(-x)
+}
+
+/// Express an SI value in user units so that converting back gives exactly
+/// the SI value again: among the few floats nearest to `to_user(si)` whose
+/// `to_si` is `si`, the one with the shortest text (so `deg_to_rad(6.0)`
+/// shows as `6.0`, not `6.000000000000001`). Falls back to `to_user(si)`.
+pub fn user_units(si: f64, to_user: impl Fn(f64) -> f64, to_si: impl Fn(f64) -> f64) -> f64 {
+    let first = to_user(si);
+    if !first.is_finite() {
+        return first;
+    }
+    let mut best: Option<f64> = None;
+    let mut consider = |u: f64| {
+        if to_si(u) == si {
+            let better = match best {
+                None => true,
+                Some(b) => shortest(u).len() < shortest(b).len(),
+            };
+            if better {
+                best = Some(u);
+            }
+        }
+    };
+    consider(first);
+    let (mut lo, mut hi) = (first, first);
+    for _ in 0..16 {
+        lo = next_down(lo);
+        hi = next_up(hi);
+        consider(lo);
+        consider(hi);
+    }
+    best.unwrap_or(first)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use autorotor_core::units::{deg_to_rad, rad_to_deg, rad_s_to_rpm, rpm_to_rad_s};
+
+    #[test]
+    fn numbers_round_trip() {
+        for v in [
+            0.0,
+            -0.0,
+            1.0,
+            -2.5,
+            4.572000000000001,
+            1e-300,
+            -1e300,
+            123456.789,
+            1e-5,
+            9.99e-6,
+            1e15,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+        ] {
+            let s = csv_num(v);
+            assert_eq!(s.parse::<f64>().unwrap(), v, "{v} → {s}");
+            let t = toml_float(v);
+            let parsed: toml::Value = toml::from_str(&format!("x = {t}")).unwrap();
+            assert_eq!(parsed["x"].as_float(), Some(v), "{v} → {t}");
+        }
+        assert_eq!(csv_num(f64::NAN), "");
+        assert_eq!(csv_num(f64::INFINITY), "");
+        assert_eq!(toml_float(3.0), "3.0");
+        assert_eq!(toml_float(1e-7), "1e-7");
+    }
+
+    #[test]
+    fn strings_round_trip() {
+        for s in ["plain", "C:\\dir\\x.csv", "quote\"d", "tab\there", "ünï"] {
+            let parsed: toml::Value = toml::from_str(&format!("x = {}", toml_string(s))).unwrap();
+            assert_eq!(parsed["x"].as_str(), Some(s));
+        }
+    }
+
+    #[test]
+    fn user_units_prefer_short_exact_values() {
+        let si = deg_to_rad(6.0);
+        let d = user_units(si, rad_to_deg, deg_to_rad);
+        assert_eq!(d, 6.0);
+        for rad in [0.26, deg_to_rad(14.9), 1.0e-3, deg_to_rad(-30.0)] {
+            let d = user_units(rad, rad_to_deg, deg_to_rad);
+            assert_eq!(deg_to_rad(d), rad);
+        }
+        let w = 39.79;
+        let rpm = user_units(w, rad_s_to_rpm, rpm_to_rad_s);
+        assert_eq!(rpm_to_rad_s(rpm), w);
+    }
+}
