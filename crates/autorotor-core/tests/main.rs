@@ -4,4 +4,5 @@ mod support;
 
 mod oracles;
 mod properties;
+mod lagrangian;
 mod sanity;

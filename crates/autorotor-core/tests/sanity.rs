@@ -148,3 +148,50 @@ fn regress_paper_manoeuvres_rpm_minima() {
     // Shape: manoeuvre 1 recovers towards the start, manoeuvre 2 barely does.
     assert!(end1 - min1 > 5.0 && end2 < 360.0);
 }
+
+/// equations.md §12 reference implementation: the settled 30 ft rotor flaps
+/// with (a0, a1, b1) ≈ (3.76°, 3.60°, 0.89°). Periodic state at 376 rpm (its
+/// settled speed), to the quoted precision (±0.01°, +0.005° for rounding).
+#[test]
+fn reference_implementation_section_12_flap_harmonics() {
+    let model = prototype_model(ModelOptions { rotor_speed_equation: RotorSpeedEquation::Fixed, ..ModelOptions::default() });
+    let man = Maneuver::steady(deg_to_rad(4.0), V_30FT, deg_to_rad(6.0));
+    let om = rpm_to_rad_s(376.0);
+    let mut spec = SimulationSpec::for_rotor_speed(2.0 * std::f64::consts::PI / om, om);
+    spec.settle_revs = 30;
+    #[derive(Default)]
+    struct Blade1(Vec<(f64, f64)>);
+    impl Recorder for Blade1 {
+        fn record(&mut self, r: &Record) {
+            self.0.push((r.state[idx::PSI], r.state[idx::BETA0]));
+        }
+    }
+    let mut rec = Blade1::default();
+    simulate(&model, &man, &InitialConditions::uniform(3, om, 0.06), &spec, &mut rec).unwrap();
+    rec.0.pop();
+    let h = autorotor_core::harmonics::flap_harmonics(&rec.0);
+    let deg = |r: f64| r.to_degrees();
+    eprintln!("376 rpm: a0 {:.4}°, a1 {:.4}°, b1 {:.4}°", deg(h.a0), deg(h.a1), deg(h.b1));
+    for (got, want) in [(deg(h.a0), 3.76), (deg(h.a1), 3.60), (deg(h.b1), 0.89)] {
+        assert!((got - want).abs() <= 0.015, "{got} vs {want}");
+    }
+}
+
+/// equations.md §12: the paper's simplified equations (F-simple + R-simple)
+/// give nearly the same rpm history in Manoeuvre 1 (363.3 vs 362.9 rpm there):
+/// the minima must agree within 1 rpm.
+#[test]
+fn simplified_equations_agree_in_manoeuvre_1() {
+    let om0 = rpm_to_rad_s(380.0);
+    let init = InitialConditions::uniform(3, om0, 0.06);
+    let run = |flap_equation, rotor_speed_equation| {
+        let model = prototype_model(ModelOptions { flap_equation, rotor_speed_equation, ..ModelOptions::default() });
+        let mut spec = SimulationSpec::for_rotor_speed(4.0, om0);
+        spec.settle_revs = 20;
+        rad_s_to_rpm(simulate(&model, &dip(4.0, 1.0), &init, &spec, &mut NullRecorder).unwrap().rotor_speed_min.value)
+    };
+    let full = run(FlapEquation::Full, RotorSpeedEquation::Full);
+    let simple = run(FlapEquation::Simple, RotorSpeedEquation::Simple);
+    eprintln!("manoeuvre 1 minimum: full {full:.3} rpm, simplified {simple:.3} rpm");
+    assert!((full - simple).abs() < 1.0);
+}
