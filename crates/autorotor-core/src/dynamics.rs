@@ -7,17 +7,17 @@
 //!
 //! **F-full** (default), solved for $\ddot\beta$:
 //! $$I_h\ddot\beta = M_A - K(\beta)[\Omega^2\sin\beta + 2\Omega q\sin\psi\cos\beta]
-//!   + \dot q\cos\psi\,(I_h + eS_\beta\cos\beta)
-//!   - q^2\sin\beta\,(eS_\beta\cos^2\psi - I_h\cos\beta\sin^2\psi)
-//!   - S_\beta(-\mathbf f\cdot\hat n) + S_\beta l\,(q^2\cos\beta + \dot q\sin\beta\cos\psi)$$
+//!   \;+\; \dot q\cos\psi\,(I_h + eS_\beta\cos\beta)
+//!   \;-\; q^2\sin\beta\,(eS_\beta\cos^2\psi - I_h\cos\beta\sin^2\psi)
+//!   \;-\; S_\beta(-\mathbf f\cdot\hat n) + S_\beta l\,(q^2\cos\beta + \dot q\sin\beta\cos\psi)$$
 //! where the specific-force term generalises the paper's gravity term
 //! (§3, "Generalization"): with the pivot accelerating along the flight path at
 //! $\dot V$, $-\mathbf f\cdot\hat n = g(\cos\alpha_s\cos\beta + \sin\alpha_s\sin\beta\cos\psi)
-//! + \dot V(\cos\alpha_s\sin\beta\cos\psi - \sin\alpha_s\cos\beta)$; for constant V
+//! \;+\; \dot V(\cos\alpha_s\sin\beta\cos\psi - \sin\alpha_s\cos\beta)$; for constant V
 //! (the paper) it is exactly the gravity term of F-full.
 //!
 //! **F-simple** (the paper's Eq. 3): $I_h\ddot\beta = M_A - W d_{CM}
-//! - (I_h + eS_\beta)[\Omega^2\beta + 2\Omega q\sin\psi - \dot q\cos\psi]$.
+//! \;-\; (I_h + eS_\beta)[\Omega^2\beta + 2\Omega q\sin\psi - \dot q\cos\psi]$.
 //!
 //! **R-full** (default):
 //! $$\Big[I_p - \sum_n (J(0)-J(\beta_n))\Big]\dot\Omega = \sum_n Q_n

@@ -52,23 +52,24 @@ impl Rk4 {
     }
 
     fn stages_2_to_4<S: OdeSystem + ?Sized>(&mut self, sys: &S, t: f64, h: f64, x: &mut [f64]) {
-        let n = x.len();
-        for i in 0..n {
-            self.tmp[i] = x[i] + 0.5 * h * self.k1[i];
-        }
+        axpy(&mut self.tmp, x, 0.5 * h, &self.k1);
         sys.rhs(t + 0.5 * h, &self.tmp, &mut self.k2);
-        for i in 0..n {
-            self.tmp[i] = x[i] + 0.5 * h * self.k2[i];
-        }
+        axpy(&mut self.tmp, x, 0.5 * h, &self.k2);
         sys.rhs(t + 0.5 * h, &self.tmp, &mut self.k3);
-        for i in 0..n {
-            self.tmp[i] = x[i] + h * self.k3[i];
-        }
+        axpy(&mut self.tmp, x, h, &self.k3);
         sys.rhs(t + h, &self.tmp, &mut self.k4);
         let h6 = h / 6.0;
-        for i in 0..n {
-            x[i] += h6 * (self.k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
+        for (((xi, a), (b, c)), d) in x.iter_mut().zip(&self.k1).zip(self.k2.iter().zip(&self.k3)).zip(&self.k4) {
+            *xi += h6 * (a + 2.0 * (b + c) + d);
         }
+    }
+}
+
+/// out = x + a·k
+#[inline]
+fn axpy(out: &mut [f64], x: &[f64], a: f64, k: &[f64]) {
+    for ((o, xi), ki) in out.iter_mut().zip(x).zip(k) {
+        *o = xi + a * ki;
     }
 }
 

@@ -33,6 +33,7 @@ pub struct Preset {
     pub operating_point: &'static str,
 }
 
+#[allow(clippy::too_many_arguments)]
 fn rotor(
     blades: usize,
     radius_m: f64,
@@ -169,6 +170,7 @@ mod tests {
 
     /// equations.md §11 table values (its stated precision).
     #[test]
+    #[allow(clippy::approx_constant)] // 0.3010 N·m is a weight moment, not log10(2)
     fn presets_match_equations_md_section_11() {
         let rho = Atmosphere::sea_level().density_kg_m3;
         let p3 = find("model-3ft").unwrap().rotor;

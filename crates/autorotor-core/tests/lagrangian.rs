@@ -6,6 +6,9 @@
 //! gravity, shaft rate q, shaft acceleration q̇, pivot offset l and a flight-
 //! path acceleration V̇ all non-zero — the terms no closed-form oracle covers.
 
+// Index loops read best in the small dense linear algebra below.
+#![allow(clippy::needless_range_loop)]
+
 use crate::support::rel;
 use autorotor_core::aero::AeroModel;
 use autorotor_core::airfoil::{ParametricAirfoil, Section};
