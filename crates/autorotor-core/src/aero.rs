@@ -66,6 +66,9 @@ pub enum Kinematics {
     SmallAngle,
 }
 
+/// Stations are processed in chunks of this many (padded with zero weights).
+pub const CHUNK: usize = 8;
+
 /// Radial stations of the blade-element integration: Gauss–Legendre on
 /// $[x_c, B]$ (lift and drag) and on $[B, 1]$ (drag only), equations.md §8.
 #[derive(Clone, Debug)]
@@ -116,6 +119,17 @@ impl Stations {
         };
         push(n_lift, xc, b, 1.0);
         push(n_tip, b, 1.0, 0.0);
+        // Pad to whole chunks with weightless stations (the kinematics loop
+        // runs on fixed-size chunks so that it vectorises).
+        while s.rho_m.len() % CHUNK != 0 {
+            let last = s.rho_m.last().copied().unwrap_or(0.0);
+            s.rho_m.push(last);
+            s.weight_m.push(0.0);
+            s.lift_factor.push(0.0);
+            s.twist_rad.push(0.0);
+            s.twist_sin.push(0.0);
+            s.twist_cos.push(1.0);
+        }
         s
     }
 
@@ -213,33 +227,41 @@ pub fn blade_loads(
             let re_per_u = rotor.chord_m / flow.kinematic_viscosity_m2_s;
             let small = kinematics == Kinematics::SmallAngle;
             let (sin_th0, cos_th0) = flow.collective_rad.sin_cos();
-            for k in 0..stations.len() {
-                let rho = stations.rho_m[k];
-                let ut = ut0 + rho * ut1;
-                let up = up0 + rho * up1;
-                let u2 = ut * ut + up * up;
-                if u2 == 0.0 {
-                    continue; // no relative wind, no load
+            for k0 in (0..stations.len()).step_by(CHUNK) {
+                // Kinematics of a chunk of stations (branch-free, vectorises).
+                let (mut ut, mut up, mut u, mut phi) = ([0.0; CHUNK], [0.0; CHUNK], [0.0; CHUNK], [0.0; CHUNK]);
+                let rho = &stations.rho_m[k0..k0 + CHUNK];
+                for j in 0..CHUNK {
+                    ut[j] = ut0 + rho[j] * ut1;
+                    up[j] = up0 + rho[j] * up1;
+                    u[j] = (ut[j] * ut[j] + up[j] * up[j]).sqrt();
+                    phi[j] = fastmath::atan2_branchless(up[j], ut[j]);
                 }
-                let u = u2.sqrt();
-                // α = θ + φ, φ = atan2(U_P, U_T); sin α, cos α by angle addition.
-                let inv_u = 1.0 / u;
-                let (sin_phi, cos_phi) = (up * inv_u, ut * inv_u);
-                let (tw_s, tw_c) = (stations.twist_sin[k], stations.twist_cos[k]);
-                let (sin_th, cos_th) = (sin_th0 * tw_c + cos_th0 * tw_s, cos_th0 * tw_c - sin_th0 * tw_s);
-                let alpha = AngleOfAttack {
-                    rad: flow.collective_rad + stations.twist_rad[k] + fastmath::atan2(up, ut),
-                    sin: sin_th * cos_phi + cos_th * sin_phi,
-                    cos: cos_th * cos_phi - sin_th * sin_phi,
-                };
-                let c = section.coefficients_at(&alpha, u * re_per_u);
-                let cl = c.cl * stations.lift_factor[k];
-                // ½ρU²c·(cl cosφ + cd sinφ) with cosφ = U_T/U, sinφ = U_P/U.
-                let q_over_u = half_rho_c * if small { ut * ut * inv_u } else { u };
-                let fp = q_over_u * (cl * ut + c.cd * up);
-                let ft = q_over_u * (cl * up - c.cd * ut);
-                let drag_power = q_over_u * u * c.cd * u;
-                acc.add(stations.weight_m[k], rho, fp, ft, drag_power);
+                for j in 0..CHUNK {
+                    let k = k0 + j;
+                    if u[j] == 0.0 {
+                        continue; // no relative wind, no load
+                    }
+                    let (ut, up, u) = (ut[j], up[j], u[j]);
+                    // α = θ + φ, φ = atan2(U_P, U_T).
+                    let (tw_s, tw_c) = (stations.twist_sin[k], stations.twist_cos[k]);
+                    let alpha = AngleOfAttack {
+                        rad: flow.collective_rad + stations.twist_rad[k] + phi[j],
+                        sin_pitch: sin_th0 * tw_c + cos_th0 * tw_s,
+                        cos_pitch: cos_th0 * tw_c - sin_th0 * tw_s,
+                        u_t: ut,
+                        u_p: up,
+                        u,
+                    };
+                    let c = section.coefficients_at(&alpha, u * re_per_u);
+                    let cl = c.cl * stations.lift_factor[k];
+                    // ½ρU²c·(cl cosφ + cd sinφ) with cosφ = U_T/U, sinφ = U_P/U.
+                    let q_over_u = half_rho_c * if small { ut * ut / u } else { u };
+                    let fp = q_over_u * (cl * ut + c.cd * up);
+                    let ft = q_over_u * (cl * up - c.cd * ut);
+                    let drag_power = q_over_u * u * c.cd * u;
+                    acc.add(stations.weight_m[k], rho[j], fp, ft, drag_power);
+                }
             }
         }
         AeroModel::Linear {

@@ -26,14 +26,20 @@ const P: [f64; 10] = [
     -6.194_511_570_356_554e-12,
 ];
 
-/// $\arctan t$ for $|t| \le \tan(\pi/8)$.
+/// $\arctan t$ for $|t| \le \tan(\pi/8)$; the polynomial by Estrin's scheme
+/// (short dependency chains: this sits on the hot loop's critical path).
 #[inline(always)]
 fn atan_small(t: f64) -> f64 {
     let u = (t * t - S_MID) * (1.0 / S_HALF);
-    let mut p = P[9];
-    for &c in P[..9].iter().rev() {
-        p = p * u + c;
-    }
+    let u2 = u * u;
+    let u4 = u2 * u2;
+    let u8 = u4 * u4;
+    let p01 = P[0] + P[1] * u;
+    let p23 = P[2] + P[3] * u;
+    let p45 = P[4] + P[5] * u;
+    let p67 = P[6] + P[7] * u;
+    let p89 = P[8] + P[9] * u;
+    let p = (p01 + u2 * p23) + u4 * (p45 + u2 * p67) + u8 * p89;
     t * p
 }
 
@@ -46,11 +52,12 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     if den == 0.0 {
         return if x.is_sign_negative() { PI.copysign(y) } else { 0.0f64.copysign(y) };
     }
-    let t = num / den;
-    let mut r = if t > TAN_PI_8 {
-        FRAC_PI_4 + atan_small((t - 1.0) / (t + 1.0))
+    // t = num/den ∈ [0, 1]; above tan(π/8) use atan t = π/4 + atan((t−1)/(t+1)),
+    // with (t−1)/(t+1) = (num−den)/(num+den): one division either way.
+    let mut r = if num > TAN_PI_8 * den {
+        FRAC_PI_4 + atan_small((num - den) / (num + den))
     } else {
-        atan_small(t)
+        atan_small(num / den)
     };
     if swap {
         r = FRAC_PI_2 - r;
@@ -58,6 +65,23 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     if x < 0.0 {
         r = PI - r;
     }
+    r.copysign(y)
+}
+
+/// Branch-free form of [`atan2`] (selects instead of branches) so that loops
+/// over many angles vectorise; same results.
+#[inline(always)]
+pub fn atan2_branchless(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let num = ax.min(ay);
+    let den = ax.max(ay);
+    let big = num > TAN_PI_8 * den;
+    let n = if big { num - den } else { num };
+    let d = if big { num + den } else { den };
+    let d = if d == 0.0 { 1.0 } else { d };
+    let mut r = atan_small(n / d) + if big { FRAC_PI_4 } else { 0.0 };
+    r = if ay > ax { FRAC_PI_2 - r } else { r };
+    r = if x < 0.0 { PI - r } else { r };
     r.copysign(y)
 }
 
@@ -81,6 +105,11 @@ mod tests {
         #[test]
         fn matches_libm(y in -1e3f64..1e3, x in -1e3f64..1e3) {
             prop_assert!((atan2(y, x) - y.atan2(x)).abs() <= 2e-15);
+        }
+
+        #[test]
+        fn branchless_matches_libm(y in -1e3f64..1e3, x in -1e3f64..1e3) {
+            prop_assert!((atan2_branchless(y, x) - y.atan2(x)).abs() <= 2e-15);
         }
 
         #[test]

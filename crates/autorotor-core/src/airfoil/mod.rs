@@ -44,21 +44,35 @@ pub enum AirfoilError {
     },
 }
 
-/// An angle of attack with its sine and cosine (the blade element has them
-/// from the velocity components at no cost; parametric post-stall models use them).
+/// An angle of attack $\alpha = \theta + \phi$ at a blade element, with what
+/// is needed to form $\sin\alpha$, $\cos\alpha$ without trigonometric calls
+/// (parametric post-stall models need them; tables do not).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AngleOfAttack {
     /// α, rad, any finite angle (wrapped by the section).
     pub rad: f64,
-    pub sin: f64,
-    pub cos: f64,
+    /// sin θ and cos θ of the blade pitch.
+    pub sin_pitch: f64,
+    pub cos_pitch: f64,
+    /// Velocity components with φ = atan2(U_P, U_T), and U = |(U_T, U_P)| > 0.
+    pub u_t: f64,
+    pub u_p: f64,
+    pub u: f64,
 }
 
 impl AngleOfAttack {
-    /// From the angle alone (computes sin and cos).
+    /// From the angle alone (pitch α, inflow angle 0).
     pub fn new(rad: f64) -> Self {
-        let (sin, cos) = rad.sin_cos();
-        AngleOfAttack { rad, sin, cos }
+        let (sin_pitch, cos_pitch) = rad.sin_cos();
+        AngleOfAttack { rad, sin_pitch, cos_pitch, u_t: 1.0, u_p: 0.0, u: 1.0 }
+    }
+
+    /// (sin α, cos α) by angle addition, sin φ = U_P/U, cos φ = U_T/U.
+    #[inline]
+    pub fn sin_cos(&self) -> (f64, f64) {
+        let inv_u = 1.0 / self.u;
+        let (s, c) = (self.u_p * inv_u, self.u_t * inv_u);
+        (self.sin_pitch * c + self.cos_pitch * s, self.cos_pitch * c - self.sin_pitch * s)
     }
 }
 

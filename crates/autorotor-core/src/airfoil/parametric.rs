@@ -61,7 +61,7 @@ impl ParametricAirfoil {
                 cm: 0.0,
             }
         } else {
-            let (s, c) = (alpha.sin, alpha.cos);
+            let (s, c) = alpha.sin_cos();
             Coefficients {
                 cl: self.cd90 * s * c,
                 cd: self.cd0 + self.cd90 * s * s,
