@@ -271,28 +271,42 @@ impl<'a> RotorSystem<'a> {
         }
     }
 
+    /// Loads on blade n (0-based) at (t, x).
+    #[inline]
+    fn blade(&self, u: &Inputs, x: &[f64], n: usize) -> BladeLoads {
+        let m = self.model;
+        let b = m.rotor.blades;
+        let flow = self.blade_flow(u, x[idx::OMEGA], self.induced_velocity(x));
+        blade_loads(
+            &m.rotor,
+            &m.stations,
+            &m.aero,
+            m.options.kinematics,
+            &flow,
+            self.blade_azimuth_rad(x[idx::PSI], n),
+            x[idx::BETA0 + n],
+            x[idx::BETA0 + b + n],
+        )
+    }
+
+    /// Rotor loads summed over the blades at (t, x), without allocating.
+    pub fn total_loads(&self, t_s: f64, x: &[f64]) -> BladeLoads {
+        let u = self.inputs(t_s);
+        let mut total = BladeLoads::default();
+        for n in 0..self.model.rotor.blades {
+            total.add(&self.blade(&u, x, n));
+        }
+        total
+    }
+
     /// Loads on every blade and the Glauert residual at (t, x).
     pub fn evaluate(&self, t_s: f64, x: &[f64]) -> Evaluation {
         let u = self.inputs(t_s);
-        let m = self.model;
         let v_i = self.induced_velocity(x);
-        let flow = self.blade_flow(&u, x[idx::OMEGA], v_i);
-        let b = m.rotor.blades;
+        let blades: Vec<BladeLoads> = (0..self.model.rotor.blades).map(|n| self.blade(&u, x, n)).collect();
         let mut total = BladeLoads::default();
-        let mut blades = Vec::with_capacity(b);
-        for n in 0..b {
-            let loads = blade_loads(
-                &m.rotor,
-                &m.stations,
-                &m.aero,
-                m.options.kinematics,
-                &flow,
-                self.blade_azimuth_rad(x[idx::PSI], n),
-                x[idx::BETA0 + n],
-                x[idx::BETA0 + b + n],
-            );
-            total.add(&loads);
-            blades.push(loads);
+        for loads in &blades {
+            total.add(loads);
         }
         let disk = self.disk_flow(&u);
         let glauert = disk.glauert_residual(v_i, self.thrust_per_2rho_a(total.thrust_n));

@@ -291,7 +291,7 @@ pub fn simulate(
     let window_len = (2.0 * PI / (b as f64 * spec.step_rad)).round() as usize;
 
     // Quasi-static inflow: thrust over the last 1/b rev (continues across settling).
-    let mut window = ThrustWindow::new(window_len, sys.evaluate(0.0, &x).total.thrust_n);
+    let mut window = ThrustWindow::new(window_len, sys.total_loads(0.0, &x).thrust_n);
     // Settling at fixed Ω with the inputs frozen at t = 0.
     if spec.settle_revs > 0 {
         sys.hold_rotor_speed = true;
@@ -379,7 +379,7 @@ fn update_quasi_static(
     if sys.model.options.inflow != InflowModel::QuasiStatic || sys.model.atmosphere.density_kg_m3 <= 0.0 {
         return Ok(false);
     }
-    window.push(sys.evaluate(t_s, x).total.thrust_n);
+    window.push(sys.total_loads(t_s, x).thrust_n);
     let u = sys.inputs(t_s);
     let v = solve_glauert(&sys.disk_flow(&u), sys.thrust_per_2rho_a(window.mean()), x[idx::INFLOW])
         .map_err(|source| SimulationError::Inflow { t_s, source })?;

@@ -2,9 +2,8 @@
 //! integrator, symmetry, phase lock, and the Ω → 0 regime.
 
 use crate::support::*;
-use autorotor_core::aero::{AeroModel, Kinematics};
+use autorotor_core::aero::AeroModel;
 use autorotor_core::dynamics::*;
-use autorotor_core::inflow::InflowModel;
 use autorotor_core::integrate::{OdeSystem, Rk4};
 use autorotor_core::presets;
 use autorotor_core::rotor::Rotation;
@@ -194,9 +193,8 @@ fn rotor_speed_through_zero_stays_finite() {
     let s = simulate(&model, &man, &InitialConditions::uniform(3, om0, 0.0), &spec, &mut rec).unwrap();
     assert!(s.rotor_speed_min.value < -1.0, "rotor did not reverse: min Ω = {}", s.rotor_speed_min.value);
     assert!(rec.history.iter().flatten().all(|v| v.is_finite()));
+    assert!(s.stop_contact, "the blades should reach the stops while the rotor stops");
     for n in 0..3 {
         assert!(s.flap_max[n].value < deg_to_rad(30.3) && s.flap_min[n].value > deg_to_rad(-30.3), "{s:?}");
     }
-    let _ = Kinematics::Exact;
-    let _ = InflowModel::PittPeters;
 }
