@@ -195,3 +195,29 @@ fn simplified_equations_agree_in_manoeuvre_1() {
     eprintln!("manoeuvre 1 minimum: full {full:.3} rpm, simplified {simple:.3} rpm");
     assert!((full - simple).abs() < 1.0);
 }
+
+/// The 30 ft rotor with the Sandia SAND80-2114 NACA 0015 tables (Re 3.6e5–5e6,
+/// mirrored from 0–180°) instead of the §12 polar: the whole table pipeline
+/// (CSV → mirror → α and ln Re interpolation → simulation). Regression value
+/// of ours (2026-12-13), ±0.1 rpm: 403.7 rpm, 6 % above the paper's 380 — the
+/// Sandia section's lower drag (cd0 0.0070 vs ≈0.0085) spins the rotor faster.
+#[test]
+fn regress_30ft_with_sandia_naca0015_tables() {
+    use autorotor_core::airfoil::{csv, AirfoilTable, Section};
+    let Some(dir) = sandia_dir() else { return };
+    let mut polars = vec![];
+    for re in [360_000.0, 700_000.0, 1_000_000.0, 2_000_000.0, 5_000_000.0] {
+        polars.extend(csv::load_polars(&dir.join(format!("naca0015_Re{}.csv", re as u64)), Some(re)).unwrap());
+    }
+    let table = AirfoilTable::new("naca0015", polars, true).unwrap();
+    let mut model = prototype_model(ModelOptions::default());
+    model.aero = AeroModel::Section(Section::Table(table));
+    let man = Maneuver::steady(deg_to_rad(4.0), V_30FT, deg_to_rad(6.0));
+    let om0 = rpm_to_rad_s(380.0);
+    let mut spec = SimulationSpec::for_rotor_speed(40.0, om0);
+    spec.settle_revs = 10;
+    let s = simulate(&model, &man, &InitialConditions::uniform(3, om0, 0.06), &spec, &mut NullRecorder).unwrap();
+    let rpm = rad_s_to_rpm(s.final_state[idx::OMEGA]);
+    eprintln!("30 ft rotor with Sandia NACA 0015: {rpm:.2} rpm");
+    assert!((rpm - 403.70).abs() < 0.1, "{rpm}");
+}
