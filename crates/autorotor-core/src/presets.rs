@@ -120,14 +120,10 @@ pub fn all() -> Vec<Preset> {
             Some(0.63 * KG_M2_PER_SLUG_FT2),
         ),
         section: ParametricAirfoil {
-            lift_slope_per_rad: 5.73,
-            stall_rad: deg_to_rad(12.0),
             cd0: 0.012,
-            cd1_per_rad: 0.0,
-            cd2_per_rad2: 0.4,
-            cd90: 2.0,
+            ..ParametricAirfoil::default()
         },
-        section_note: "Goettingen 429 (mod.): symmetric parametric placeholder, cd0 = 0.012 (equations.md §12)",
+        section_note: "Goettingen 429 (mod.): symmetric placeholder, the equations.md §12 polar with cd0 = 0.012",
         collective_rad: deg_to_rad(3.0),
         operating_point: "V = 32 ft/s (9.75 m/s), shaft angle 17.5 deg, theta0 = 3 deg, from 76 rad/s",
     };

@@ -221,3 +221,26 @@ fn regress_30ft_with_sandia_naca0015_tables() {
     eprintln!("30 ft rotor with Sandia NACA 0015: {rpm:.2} rpm");
     assert!((rpm - 403.70).abs() < 0.1, "{rpm}");
 }
+
+/// equations.md §12 reference implementation: the 6 ft rotor (V = 32 ft/s,
+/// α_s = 17.5°, θ0 = 3°) decelerates from 76 rad/s to 61 rad/s in 9 s with the
+/// c_d0 = 0.012 polar — qualitatively the paper's Fig. 11. Quoted to 2
+/// figures, so ±0.6 rad/s.
+#[test]
+fn reference_implementation_section_12_6ft_deceleration() {
+    let p = autorotor_core::presets::find("lock-townend-6ft").unwrap();
+    let model = RotorModel::new(
+        p.rotor,
+        AeroModel::Section(autorotor_core::airfoil::Section::Parametric(p.section)),
+        autorotor_core::atmosphere::Atmosphere::sea_level(),
+        ModelOptions::default(),
+    );
+    let man = Maneuver::steady(deg_to_rad(17.5), 32.0 * autorotor_core::units::M_PER_FT, p.collective_rad);
+    let mut spec = SimulationSpec::for_rotor_speed(9.0, 76.0);
+    spec.settle_revs = 10;
+    let s = simulate(&model, &man, &InitialConditions::uniform(4, 76.0, 0.05), &spec, &mut NullRecorder).unwrap();
+    let end = s.final_state[idx::OMEGA];
+    eprintln!("6 ft rotor: 76 → {end:.2} rad/s in 9 s");
+    assert!((end - 61.0).abs() < 0.6, "{end}");
+    assert!(s.rotor_speed_max.value <= 76.0 + 1e-9, "decelerates throughout");
+}
