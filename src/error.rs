@@ -30,7 +30,7 @@ pub struct ConfigError {
     /// Byte span in `source` (zero length for "here").
     pub span: Option<Range<usize>>,
     /// The file the span refers to (the config, or an airfoil table).
-    pub source: Option<NamedSource<String>>,
+    pub source: Option<Box<NamedSource<String>>>,
     /// What the key is and how to fix it.
     pub help: Option<String>,
 }
@@ -62,7 +62,9 @@ impl ConfigError {
             message,
             label: label.into(),
             span,
-            source: Some(NamedSource::new(&src.name, src.text.clone()).with_language("TOML")),
+            source: Some(Box::new(
+                NamedSource::new(&src.name, src.text.clone()).with_language("TOML"),
+            )),
             help: None,
         }
     }
@@ -105,7 +107,7 @@ impl Diagnostic for ConfigError {
 
     fn source_code(&self) -> Option<&dyn SourceCode> {
         match (&self.source, &self.span) {
-            (Some(s), Some(_)) => Some(s as &dyn SourceCode),
+            (Some(s), Some(_)) => Some(s.as_ref() as &dyn SourceCode),
             _ => None,
         }
     }
@@ -128,7 +130,7 @@ pub enum AppError {
     #[error(transparent)]
     Config(Box<ConfigError>),
     /// A file could not be read or written (exit code 2).
-    #[error("{what}: {source}")]
+    #[error("{what}")]
     Io {
         what: String,
         #[source]
@@ -139,7 +141,7 @@ pub enum AppError {
     Usage(String),
     /// The simulation failed numerically (exit code 1).
     #[error("the simulation failed: {0}")]
-    Simulation(#[source] SimulationError),
+    Simulation(SimulationError),
     /// The run was stopped because it ran away (exit code 1).
     #[error("the simulation was stopped: {0}")]
     Runaway(String),

@@ -42,12 +42,30 @@ pub fn toml_float(v: f64) -> String {
     if v.is_infinite() {
         return if v > 0.0 { "inf" } else { "-inf" }.to_string();
     }
+    if v == 0.0 {
+        // Keep the sign of zero: it can matter (atan2) in a rerun.
+        return if v.is_sign_negative() { "-0.0" } else { "0.0" }.to_string();
+    }
     let s = shortest(v);
     if s.contains(['.', 'e', 'E']) {
         s
     } else {
         format!("{s}.0")
     }
+}
+
+/// `v` with `digits` significant digits (for messages and the terminal;
+/// not exact).
+pub fn significant(v: f64, digits: usize) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let magnitude = v.abs().log10().floor() as i64;
+    if !(-5..15).contains(&magnitude) {
+        return format!("{:.*e}", digits.saturating_sub(1), v);
+    }
+    let decimals = (digits as i64 - 1 - magnitude).max(0) as usize;
+    format!("{v:.decimals$}")
 }
 
 /// A TOML basic string literal.
@@ -121,7 +139,7 @@ pub fn user_units(si: f64, to_user: impl Fn(f64) -> f64, to_si: impl Fn(f64) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use autorotor_core::units::{deg_to_rad, rad_to_deg, rad_s_to_rpm, rpm_to_rad_s};
+    use autorotor_core::units::{deg_to_rad, rad_s_to_rpm, rad_to_deg, rpm_to_rad_s};
 
     #[test]
     fn numbers_round_trip() {
@@ -144,12 +162,22 @@ mod tests {
             assert_eq!(s.parse::<f64>().unwrap(), v, "{v} → {s}");
             let t = toml_float(v);
             let parsed: toml::Value = toml::from_str(&format!("x = {t}")).unwrap();
-            assert_eq!(parsed["x"].as_float(), Some(v), "{v} → {t}");
+            let back = parsed["x"].as_float().unwrap();
+            assert_eq!(back.to_bits(), v.to_bits(), "{v} → {t}");
         }
         assert_eq!(csv_num(f64::NAN), "");
         assert_eq!(csv_num(f64::INFINITY), "");
         assert_eq!(toml_float(3.0), "3.0");
         assert_eq!(toml_float(1e-7), "1e-7");
+    }
+
+    #[test]
+    fn significant_digits() {
+        assert_eq!(significant(4.572, 4), "4.572");
+        assert_eq!(significant(406.7, 4), "406.7");
+        assert_eq!(significant(0.00797, 3), "0.00797");
+        assert_eq!(significant(12345.0, 3), "12345");
+        assert_eq!(significant(388.828790281009, 7), "388.8288");
     }
 
     #[test]

@@ -235,10 +235,9 @@ impl ConfigSource {
             Node::Item(Item::Table(t)) | Node::Table(t) => t.span()?,
             _ => return node.span(),
         };
-        let line_end = self.text[span.start..]
-            .find('\n')
-            .map_or(self.text.len(), |i| span.start + i);
-        Some(span.start..line_end.min(span.end.max(span.start)))
+        let rest = self.text.get(span.start..)?;
+        let line_end = rest.find('\n').map_or(self.text.len(), |i| span.start + i);
+        Some(span.start..line_end)
     }
 
     /// The innermost key path whose key or value covers `offset`.
@@ -299,14 +298,14 @@ mod tests {
         s
     }
 
-    fn text_at(s: &ConfigSource, r: Range<usize>) -> &str {
+    fn text_at(r: Range<usize>) -> &'static str {
         &TEXT[r]
     }
 
     #[test]
     fn value_spans_by_path() {
         let s = src();
-        let at = |p: &str| text_at(&s, s.value_span(p).unwrap()).to_string();
+        let at = |p: &str| text_at(s.value_span(p).unwrap()).to_string();
         assert_eq!(at("preset"), "\"x\"");
         assert_eq!(at("rotor.radius_m"), "3.0");
         assert_eq!(at("rotor"), "[rotor]");

@@ -12,6 +12,8 @@ pub struct KeyInfo {
     pub unit: &'static str,
     /// Valid values, in words.
     pub range: &'static str,
+    /// The value when the key is absent, in words.
+    pub default: &'static str,
 }
 
 const fn k(
@@ -19,89 +21,93 @@ const fn k(
     what: &'static str,
     unit: &'static str,
     range: &'static str,
+    default: &'static str,
 ) -> KeyInfo {
     KeyInfo {
         path,
         what,
         unit,
         range,
+        default,
     }
 }
 
 /// Every key of the configuration.
+#[rustfmt::skip]
 pub const KEYS: &[KeyInfo] = &[
-    k("preset", "rotor preset", "", "one of model-3ft, lock-townend-6ft, prototype-30ft (see `autorotor presets`)"),
-    k("rotor.blades", "number of blades b", "", "an integer 1 to 20"),
-    k("rotor.radius_m", "rotor radius R", "m", "> 0 and < 100 m"),
-    k("rotor.chord_m", "blade chord c", "m", "> 0 and < rotor.radius_m"),
-    k("rotor.root_cutout_m", "root cutout r_c (no loads inboard)", "m", "≥ rotor.hinge_offset_m and < rotor.tip_loss · rotor.radius_m"),
-    k("rotor.hinge_offset_m", "flapping hinge offset e", "m", "≥ 0 and < rotor.radius_m"),
-    k("rotor.twist_deg", "linear twist θ_tw, θ(x) = θ0 + θ_tw·x", "deg", "> −90° and < 90°"),
-    k("rotor.tip_loss", "tip-loss factor B (no lift outboard of B·R)", "", "> 0 and ≤ 1"),
-    k("rotor.flap_inertia_kg_m2", "blade flap inertia about the hinge I_h", "kg·m²", "> 0"),
-    k("rotor.blade_weight_moment_nm", "blade weight moment about the hinge W·d_CM", "N·m", "≥ 0"),
-    k("rotor.blade_mass_kg", "blade mass M_b from hinge to tip (default: uniform blade 3·I_h/(R−e)²)", "kg", "≥ 0"),
-    k("rotor.polar_inertia_kg_m2", "rotor polar inertia I_p (hub + blades at β = 0)", "kg·m²", "at least the blades' own polar inertia b·J(0) (hub inertia ≥ 0)"),
-    k("rotor.pivot_distance_m", "pivot distance l below the hub", "m", "|l| < 10 · rotor.radius_m"),
-    k("rotor.rotation", "direction of rotation seen from above", "", "\"ccw\" or \"cw\""),
-    k("rotor.flap_stops", "flap stops on or off (default: on when a stop angle is given or the preset has stops)", "", "true or false"),
-    k("rotor.flap_stop_up_deg", "upper flap stop", "deg", "> 0° and ≤ 90°"),
-    k("rotor.flap_stop_down_deg", "lower (droop) flap stop", "deg", "≥ −90° and < 0°"),
-    k("rotor.flap_stop_stiffness_nm_rad", "flap-stop contact stiffness (default I_h·(8·Ω0)²)", "N·m/rad", "> 0"),
-    k("rotor.flap_stop_damping_nm_s_rad", "flap-stop contact damping (default 2·0.5·I_h·8·Ω0)", "N·m·s/rad", "≥ 0"),
-    k("airfoil.kind", "section model", "", "\"parametric\", \"table\" or \"linear\""),
-    k("airfoil.lift_slope_per_rad", "lift-curve slope a", "1/rad", "> 0 and ≤ 20 /rad"),
-    k("airfoil.stall_deg", "stall angle of the parametric section", "deg", "> 0° and ≤ 90°"),
-    k("airfoil.cd0", "drag polar constant term c_d0", "", "≥ 0 and ≤ 2"),
-    k("airfoil.cd1_per_rad", "drag polar coefficient of |α|", "1/rad", "|c_d1| ≤ 100 /rad"),
-    k("airfoil.cd2_per_rad2", "drag polar coefficient of α²", "1/rad²", "|c_d2| ≤ 100 /rad²"),
-    k("airfoil.cd90", "flat-plate drag coefficient at 90°", "", "≥ 0 and ≤ 10"),
-    k("airfoil.files", "polar CSV files", "", "a non-empty array of { path = \"…\", re = … }"),
-    k("airfoil.files.path", "polar CSV file, relative to the config file's directory", "", "an existing, readable file"),
-    k("airfoil.files.re", "Reynolds number of the file's polar (omit when the file has a `re` column)", "", "> 0"),
-    k("airfoil.mirror", "mirror data given for 0–180° onto −180–0° (symmetric section)", "", "true or false"),
-    k("airfoil.reverse_flow_fix", "linear aerodynamics: use |U_T| in reverse flow", "", "true or false"),
-    k("atmosphere.altitude_m", "ISA altitude", "m", "−1000 m to 20000 m"),
-    k("atmosphere.density_kg_m3", "air density ρ", "kg/m³", "> 0 and ≤ 10 kg/m³"),
-    k("atmosphere.kinematic_viscosity_m2_s", "kinematic viscosity ν", "m²/s", "> 0 and ≤ 1 m²/s"),
-    k("model.flap_equation", "flapping equation", "", "\"full\" or \"simple\""),
-    k("model.rotor_speed_equation", "rotor-speed equation", "", "\"full\", \"simple\" or \"fixed\""),
-    k("model.inflow", "inflow model", "", "\"pitt-peters\", \"quasi-static\" or \"prescribed\""),
-    k("model.induced_velocity_m_s", "prescribed induced velocity v_i, positive down (only with inflow = \"prescribed\")", "m/s", "|v_i| ≤ 1000 m/s"),
-    k("model.kinematics", "blade kinematics", "", "\"exact\" or \"small-angle\""),
-    k("model.gravity", "include gravity", "", "true or false"),
-    k("numerics.step_deg", "azimuth step Δψ per time step", "deg", "≥ 0.001° and ≤ 10°"),
-    k("numerics.min_rotor_speed_rpm", "Ω_min in Δt = Δψ / max(|Ω|, Ω_min)", "rpm", "> 0"),
-    k("numerics.max_step_s", "upper bound on the time step", "s", "> 0"),
-    k("numerics.lift_points", "Gauss points on [x_c, B]", "", "an integer 2 to 200"),
-    k("numerics.tip_points", "Gauss points on [B, 1]", "", "an integer 0 to 50"),
-    k("numerics.output_every_steps", "write every n-th step to history.csv", "", "an integer 1 to 1000000"),
-    k("numerics.settle_revs", "revolutions at fixed rotor speed and frozen inputs before t = 0", "", "an integer 0 to 10000"),
-    k("initial.rotor_speed_rpm", "initial rotor speed Ω0 (give this or initial.rotor_speed_rad_s)", "rpm", "finite, with tip speed |Ω0|·R ≤ 1500 m/s"),
-    k("initial.rotor_speed_rad_s", "initial rotor speed Ω0 (give this or initial.rotor_speed_rpm)", "rad/s", "finite, with tip speed |Ω0|·R ≤ 1500 m/s"),
-    k("initial.azimuth_deg", "initial azimuth of blade 1 (0° downwind)", "deg", "−360° to 360°"),
-    k("initial.flap_deg", "initial flap angle: a number (all blades) or one per blade", "deg", "> −90° and < 90°"),
-    k("initial.flap_rate_deg_s", "initial flap rate: a number (all blades) or one per blade", "deg/s", "|β̇| ≤ 1e6 deg/s"),
-    k("initial.induced_velocity_m_s", "initial induced velocity (default: solved from Glauert)", "m/s", "|v_i| ≤ 1000 m/s"),
-    k("maneuver.duration_s", "simulated time after settling", "s", "> 0 and ≤ 100000 s"),
-    k("maneuver.shaft_angle_deg", "shaft angle of attack α_s(t), positive aft tilt", "deg", "> −90° and < 90°"),
-    k("maneuver.airspeed_m_s", "airspeed V(t)", "m/s", "≥ 0 and ≤ 1000 m/s"),
-    k("maneuver.collective_deg", "collective pitch θ0(t)", "deg", "> −90° and < 90°"),
-    k("maneuver.external_torque_nm", "external shaft torque Q_ext(t), prerotator > 0, friction < 0", "N·m", "|Q_ext| ≤ 1e9 N·m"),
+    k("preset", "rotor preset", "", "one of model-3ft, lock-townend-6ft, prototype-30ft (see `autorotor presets`)", "none"),
+    k("rotor.blades", "number of blades b", "", "an integer 1 to 20", "the preset's; required without a preset"),
+    k("rotor.radius_m", "rotor radius R", "m", "> 0 and < 100 m", "the preset's; required without a preset"),
+    k("rotor.chord_m", "blade chord c", "m", "> 0 and < rotor.radius_m", "the preset's; required without a preset"),
+    k("rotor.root_cutout_m", "root cutout r_c (no loads inboard)", "m", "≥ rotor.hinge_offset_m and < rotor.tip_loss · rotor.radius_m", "the preset's; required without a preset"),
+    k("rotor.hinge_offset_m", "flapping hinge offset e", "m", "≥ 0 and < rotor.radius_m", "the preset's; required without a preset"),
+    k("rotor.twist_deg", "linear twist θ_tw, θ(x) = θ0 + θ_tw·x", "deg", "> −90° and < 90°", "the preset's, else 0"),
+    k("rotor.tip_loss", "tip-loss factor B (no lift outboard of B·R)", "", "> 0 and ≤ 1", "the preset's, else 0.97"),
+    k("rotor.flap_inertia_kg_m2", "blade flap inertia about the hinge I_h", "kg·m²", "> 0", "the preset's; required without a preset"),
+    k("rotor.blade_weight_moment_nm", "blade weight moment about the hinge W·d_CM", "N·m", "≥ 0", "the preset's; required without a preset"),
+    k("rotor.blade_mass_kg", "blade mass M_b from hinge to tip", "kg", "≥ 0", "the preset's while I_h, R and e are the preset's, else a uniform blade 3·I_h/(R−e)²"),
+    k("rotor.polar_inertia_kg_m2", "rotor polar inertia I_p (hub + blades at β = 0)", "kg·m²", "at least the blades' own polar inertia b·J(0) (hub inertia ≥ 0)", "the preset's; required without a preset"),
+    k("rotor.pivot_distance_m", "pivot distance l below the hub", "m", "|l| < 10 · rotor.radius_m", "the preset's, else 0"),
+    k("rotor.rotation", "direction of rotation seen from above", "", "\"ccw\" or \"cw\"", "the preset's, else \"ccw\""),
+    k("rotor.flap_stops", "flap stops on or off", "", "true or false", "on when a stop key is given or the preset has stops"),
+    k("rotor.flap_stop_up_deg", "upper flap stop", "deg", "> 0° and ≤ 90°", "the preset's; required when the stops are on"),
+    k("rotor.flap_stop_down_deg", "lower (droop) flap stop", "deg", "≥ −90° and < 0°", "the preset's; required when the stops are on"),
+    k("rotor.flap_stop_stiffness_nm_rad", "flap-stop contact stiffness", "N·m/rad", "> 0", "the preset's, else I_h·(8·Ω0)² with Ω0 = max(|initial rotor speed|, Ω_min)"),
+    k("rotor.flap_stop_damping_nm_s_rad", "flap-stop contact damping", "N·m·s/rad", "≥ 0", "the preset's, else 2·0.5·I_h·8·Ω0"),
+    k("airfoil.kind", "section model", "", "\"parametric\", \"table\" or \"linear\"", "\"parametric\""),
+    k("airfoil.lift_slope_per_rad", "lift-curve slope a", "1/rad", "> 0 and ≤ 20 /rad", "the preset's section, else 5.73"),
+    k("airfoil.stall_deg", "stall angle of the parametric section", "deg", "> 0° and ≤ 90°", "the preset's section, else 0.26 rad = 14.897°"),
+    k("airfoil.cd0", "drag polar constant term c_d0", "", "≥ 0 and ≤ 2", "the preset's section, else 0.0087"),
+    k("airfoil.cd1_per_rad", "drag polar coefficient of |α|", "1/rad", "|c_d1| ≤ 100 /rad", "the preset's section, else −0.0216"),
+    k("airfoil.cd2_per_rad2", "drag polar coefficient of α²", "1/rad²", "|c_d2| ≤ 100 /rad²", "the preset's section, else 0.4"),
+    k("airfoil.cd90", "flat-plate drag coefficient at 90°", "", "≥ 0 and ≤ 10", "the preset's section, else 2.0"),
+    k("airfoil.files", "polar CSV files", "", "a non-empty array of { path = \"…\", re = … }", "required with kind = \"table\""),
+    k("airfoil.files.path", "polar CSV file, relative to the config file's directory", "", "an existing, readable file", "required"),
+    k("airfoil.files.re", "Reynolds number of the file's polar (omit when the file has a `re` column)", "", "> 0", "the file's `re` column"),
+    k("airfoil.mirror", "mirror data given for 0–180° onto −180–0° (symmetric section)", "", "true or false", "false"),
+    k("airfoil.reverse_flow_fix", "linear aerodynamics: use |U_T| in reverse flow", "", "true or false", "true"),
+    k("atmosphere.altitude_m", "ISA altitude", "m", "−1000 m to 20000 m", "0 (ISA sea level)"),
+    k("atmosphere.density_kg_m3", "air density ρ", "kg/m³", "> 0 and ≤ 10 kg/m³", "ISA at altitude_m (give density and viscosity together)"),
+    k("atmosphere.kinematic_viscosity_m2_s", "kinematic viscosity ν", "m²/s", "> 0 and ≤ 1 m²/s", "ISA at altitude_m (give density and viscosity together)"),
+    k("model.flap_equation", "flapping equation", "", "\"full\" or \"simple\"", "\"full\""),
+    k("model.rotor_speed_equation", "rotor-speed equation", "", "\"full\", \"simple\" or \"fixed\"", "\"full\""),
+    k("model.inflow", "inflow model", "", "\"pitt-peters\", \"quasi-static\" or \"prescribed\"", "\"pitt-peters\""),
+    k("model.induced_velocity_m_s", "prescribed induced velocity v_i, positive down (only with inflow = \"prescribed\")", "m/s", "|v_i| ≤ 1000 m/s", "0"),
+    k("model.kinematics", "blade kinematics", "", "\"exact\" or \"small-angle\"", "\"exact\""),
+    k("model.gravity", "include gravity", "", "true or false", "true"),
+    k("numerics.step_deg", "azimuth step Δψ per time step", "deg", "≥ 0.001° and ≤ 10°", "1"),
+    k("numerics.min_rotor_speed_rpm", "Ω_min in Δt = Δψ / max(|Ω|, Ω_min)", "rpm", "> 0", "a quarter of |Ω0|, at least 1 rad/s"),
+    k("numerics.max_step_s", "upper bound on the time step", "s", "> 0", "step_deg / min_rotor_speed"),
+    k("numerics.lift_points", "Gauss points on [x_c, B]", "", "an integer 2 to 200", "24"),
+    k("numerics.tip_points", "Gauss points on [B, 1]", "", "an integer 0 to 50", "6"),
+    k("numerics.output_every_steps", "write every n-th step to history.csv", "", "an integer 1 to 1000000", "5"),
+    k("numerics.settle_revs", "revolutions at fixed rotor speed and frozen inputs before t = 0", "", "an integer 0 to 10000", "20"),
+    k("initial.rotor_speed_rpm", "initial rotor speed Ω0 (give this or initial.rotor_speed_rad_s)", "rpm", "finite, with tip speed |Ω0|·R ≤ 1500 m/s", "required (this or rotor_speed_rad_s)"),
+    k("initial.rotor_speed_rad_s", "initial rotor speed Ω0 (give this or initial.rotor_speed_rpm)", "rad/s", "finite, with tip speed |Ω0|·R ≤ 1500 m/s", "required (this or rotor_speed_rpm)"),
+    k("initial.azimuth_deg", "initial azimuth of blade 1 (0° downwind)", "deg", "−360° to 360°", "0"),
+    k("initial.flap_deg", "initial flap angle: a number (all blades) or one per blade", "deg", "> −90° and < 90°", "0"),
+    k("initial.flap_rate_deg_s", "initial flap rate: a number (all blades) or one per blade", "deg/s", "|β̇| ≤ 1e6 deg/s", "0"),
+    k("initial.induced_velocity_m_s", "initial induced velocity", "m/s", "|v_i| ≤ 1000 m/s", "solved from Glauert at the initial state"),
+    k("maneuver.duration_s", "simulated time after settling", "s", "> 0 and ≤ 100000 s", "required"),
+    k("maneuver.shaft_angle_deg", "shaft angle of attack α_s(t), positive aft tilt", "deg", "> −90° and < 90°", "required"),
+    k("maneuver.airspeed_m_s", "airspeed V(t)", "m/s", "≥ 0 and ≤ 1000 m/s", "required"),
+    k("maneuver.collective_deg", "collective pitch θ0(t)", "deg", "> −90° and < 90°", "the preset's collective; required without a preset"),
+    k("maneuver.external_torque_nm", "external shaft torque Q_ext(t), prerotator > 0, friction < 0", "N·m", "|Q_ext| ≤ 1e9 N·m", "0"),
 ];
 
 /// Sub-keys of a schedule table (`maneuver.<input>.…`).
+#[rustfmt::skip]
 const SCHEDULE_KEYS: &[KeyInfo] = &[
-    k("t_s", "knot times of the table", "s", "finite and strictly increasing"),
-    k("values", "values at the knots", "", ""),
-    k("interpolation", "interpolation between knots", "", "\"linear\" or \"smooth\""),
-    k("dip", "dip shape", "", "a table { base, depth, start_s, down_s, hold_s, up_s }"),
-    k("dip.base", "value before and after the dip", "", ""),
-    k("dip.depth", "depth of the dip below base", "", ""),
-    k("dip.start_s", "start time of the dip", "s", "finite"),
-    k("dip.down_s", "duration of the way down", "s", "≥ 0 s, with down_s + up_s > 0"),
-    k("dip.hold_s", "duration at the bottom", "s", "≥ 0 s"),
-    k("dip.up_s", "duration of the way back up", "s", "≥ 0 s, with down_s + up_s > 0"),
+    k("t_s", "knot times of the table", "s", "finite and strictly increasing", "required in a table"),
+    k("values", "values at the knots", "", "", "required in a table"),
+    k("interpolation", "interpolation between knots", "", "\"linear\" or \"smooth\"", "\"linear\""),
+    k("dip", "dip shape", "", "a table { base, depth, start_s, down_s, hold_s, up_s }", ""),
+    k("dip.base", "value before and after the dip", "", "", "required"),
+    k("dip.depth", "depth of the dip below base", "", "", "required"),
+    k("dip.start_s", "start time of the dip", "s", "finite", "0"),
+    k("dip.down_s", "duration of the way down", "s", "≥ 0 s, with down_s + up_s > 0", "required"),
+    k("dip.hold_s", "duration at the bottom", "s", "≥ 0 s", "0"),
+    k("dip.up_s", "duration of the way back up", "s", "≥ 0 s, with down_s + up_s > 0", "required"),
 ];
 
 /// Strip array indices: `initial.flap_deg[2]` → `initial.flap_deg`.
@@ -128,7 +134,9 @@ pub fn info(path: &str) -> Option<KeyInfo> {
     }
     let rest = path.strip_prefix("maneuver.")?;
     let (input, sub) = rest.split_once('.')?;
-    let parent = KEYS.iter().find(|i| i.path == format!("maneuver.{input}"))?;
+    let parent = KEYS
+        .iter()
+        .find(|i| i.path == format!("maneuver.{input}"))?;
     let sub_info = SCHEDULE_KEYS.iter().find(|i| i.path == sub)?;
     let mut out = *sub_info;
     if matches!(sub, "values" | "dip.base" | "dip.depth") {
@@ -149,6 +157,9 @@ pub fn describe(path: &str) -> String {
             }
             if !i.range.is_empty() {
                 s.push_str(&format!("; valid: {}", i.range));
+            }
+            if !i.default.is_empty() {
+                s.push_str(&format!("; default: {}", i.default));
             }
             s
         }
@@ -211,8 +222,14 @@ mod tests {
 
     #[test]
     fn suggestions() {
-        assert_eq!(closest("radus_m", ["radius_m", "chord_m"]), Some("radius_m"));
-        assert_eq!(closest("manoeuvre", ["maneuver", "rotor"]), Some("maneuver"));
+        assert_eq!(
+            closest("radus_m", ["radius_m", "chord_m"]),
+            Some("radius_m")
+        );
+        assert_eq!(
+            closest("manoeuvre", ["maneuver", "rotor"]),
+            Some("maneuver")
+        );
         assert_eq!(closest("zzz", ["radius_m"]), None);
         assert_eq!(paths_ending_with("radius_m"), vec!["rotor.radius_m"]);
     }

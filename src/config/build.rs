@@ -1,0 +1,345 @@
+//! From a [`Resolved`] configuration (user units) to the core's SI types,
+//! converting each degree and rpm value exactly once; loads airfoil tables
+//! and sizes the run.
+
+use std::f64::consts::PI;
+use std::path::Path;
+
+use autorotor_core::aero::{AeroModel, Kinematics as CoreKinematics};
+use autorotor_core::airfoil::{csv, AirfoilError, AirfoilTable, ParametricAirfoil, Section};
+use autorotor_core::atmosphere::Atmosphere;
+use autorotor_core::dynamics::{
+    FlapEquation as CoreFlap, Maneuver, ModelOptions, RotorModel,
+    RotorSpeedEquation as CoreRotorSpeed,
+};
+use autorotor_core::inflow::InflowModel;
+use autorotor_core::rotor::{self, FlapStops, Rotor};
+use autorotor_core::simulate::{InitialConditions, SimulationSpec};
+use autorotor_core::units::{deg_to_rad, rpm_to_rad_s, G0_M_S2};
+use miette::NamedSource;
+
+use super::raw::{FlapEquation, Inflow, Kinematics, PerBlade, Rotation, RotorSpeedEquation};
+use super::resolved::{AirfoilCfg, AirfoilFileCfg, AtmosphereCfg, Resolved, RotorSpeedCfg};
+use crate::error::ConfigError;
+use crate::source::ConfigSource;
+
+/// Above this many steps a run is refused.
+pub const MAX_STEPS: f64 = 2e8;
+/// Above this many steps a warning is printed.
+pub const WARN_STEPS: f64 = 1e7;
+
+/// Everything the core needs for one run.
+pub struct RunSetup {
+    pub model: RotorModel,
+    pub maneuver: Maneuver,
+    pub init: InitialConditions,
+    pub spec: SimulationSpec,
+    pub estimate: StepEstimate,
+}
+
+/// Steps the run will take, estimated at the initial rotor speed.
+#[derive(Clone, Copy, Debug)]
+pub struct StepEstimate {
+    /// Settling steps (exact: the rotor speed is held during settling).
+    pub settle_steps: f64,
+    /// Steps after t = 0 at the initial rotor speed.
+    pub run_steps: f64,
+}
+
+impl StepEstimate {
+    pub fn total(&self) -> f64 {
+        self.settle_steps + self.run_steps
+    }
+}
+
+/// Degrees to radians as the schedule scale factor (the same operation as
+/// [`deg_to_rad`], so both give identical values).
+const RAD_PER_DEG: f64 = PI / 180.0;
+
+fn per_blade_rad(v: &PerBlade, blades: usize) -> Vec<f64> {
+    match v {
+        PerBlade::All(x) => vec![deg_to_rad(*x); blades],
+        PerBlade::Each(xs) => xs.iter().map(|x| deg_to_rad(*x)).collect(),
+    }
+}
+
+/// The core rotor of a resolved configuration.
+pub fn core_rotor(res: &Resolved) -> Rotor {
+    let r = &res.rotor;
+    Rotor {
+        blades: r.blades,
+        radius_m: r.radius_m,
+        chord_m: r.chord_m,
+        root_cutout_m: r.root_cutout_m,
+        hinge_offset_m: r.hinge_offset_m,
+        twist_rad: deg_to_rad(r.twist_deg),
+        tip_loss: r.tip_loss,
+        flap_inertia_kg_m2: r.flap_inertia_kg_m2,
+        blade_weight_moment_nm: r.blade_weight_moment_nm,
+        blade_mass_kg: r.blade_mass_kg,
+        polar_inertia_kg_m2: r.polar_inertia_kg_m2,
+        pivot_distance_m: r.pivot_distance_m,
+        flap_stops: r.stops.as_ref().map(|s| FlapStops {
+            up_rad: deg_to_rad(s.up_deg),
+            down_rad: deg_to_rad(s.down_deg),
+            stiffness_nm_rad: s.stiffness_nm_rad,
+            damping_nm_s_rad: s.damping_nm_s_rad,
+        }),
+        rotation: match r.rotation {
+            Rotation::Ccw => rotor::Rotation::CounterClockwise,
+            Rotation::Cw => rotor::Rotation::Clockwise,
+        },
+    }
+}
+
+/// Build the core types; `src` locates errors from airfoil files.
+pub fn build(res: &Resolved, src: &ConfigSource) -> Result<RunSetup, ConfigError> {
+    let rotor = core_rotor(res);
+    let aero = match &res.airfoil {
+        AirfoilCfg::Parametric(p) => AeroModel::Section(Section::Parametric(ParametricAirfoil {
+            lift_slope_per_rad: p.lift_slope_per_rad,
+            stall_rad: deg_to_rad(p.stall_deg),
+            cd0: p.cd0,
+            cd1_per_rad: p.cd1_per_rad,
+            cd2_per_rad2: p.cd2_per_rad2,
+            cd90: p.cd90,
+        })),
+        AirfoilCfg::Table { files, mirror } => {
+            AeroModel::Section(Section::Table(load_table(files, *mirror, src)?))
+        }
+        AirfoilCfg::Linear {
+            lift_slope_per_rad,
+            cd0,
+            reverse_flow_fix,
+        } => AeroModel::Linear {
+            lift_slope_per_rad: *lift_slope_per_rad,
+            cd0: *cd0,
+            reverse_flow_fix: *reverse_flow_fix,
+        },
+    };
+    let atmosphere = match res.atmosphere {
+        AtmosphereCfg::Isa { altitude_m } => Atmosphere::isa(altitude_m),
+        AtmosphereCfg::Direct {
+            density_kg_m3,
+            kinematic_viscosity_m2_s,
+        } => Atmosphere {
+            density_kg_m3,
+            kinematic_viscosity_m2_s,
+        },
+    };
+    let m = &res.model;
+    let options = ModelOptions {
+        flap_equation: match m.flap_equation {
+            FlapEquation::Full => CoreFlap::Full,
+            FlapEquation::Simple => CoreFlap::Simple,
+        },
+        rotor_speed_equation: match m.rotor_speed_equation {
+            RotorSpeedEquation::Full => CoreRotorSpeed::Full,
+            RotorSpeedEquation::Simple => CoreRotorSpeed::Simple,
+            RotorSpeedEquation::Fixed => CoreRotorSpeed::Fixed,
+        },
+        inflow: match m.inflow {
+            Inflow::PittPeters => InflowModel::PittPeters,
+            Inflow::QuasiStatic => InflowModel::QuasiStatic,
+            Inflow::Prescribed => InflowModel::Prescribed {
+                induced_velocity_m_s: m.induced_velocity_m_s,
+            },
+        },
+        kinematics: match m.kinematics {
+            Kinematics::Exact => CoreKinematics::Exact,
+            Kinematics::SmallAngle => CoreKinematics::SmallAngle,
+        },
+        gravity_m_s2: if m.gravity { G0_M_S2 } else { 0.0 },
+    };
+    let n = &res.numerics;
+    let model = RotorModel::new(rotor, aero, atmosphere, options)
+        .with_quadrature(n.lift_points, n.tip_points);
+
+    let mv = &res.maneuver;
+    let maneuver = Maneuver {
+        shaft_angle_rad: mv.shaft_angle_deg.to_schedule().scaled(RAD_PER_DEG),
+        airspeed_m_s: mv.airspeed_m_s.to_schedule(),
+        collective_rad: mv.collective_deg.to_schedule().scaled(RAD_PER_DEG),
+        external_torque_nm: mv.external_torque_nm.to_schedule(),
+    };
+
+    let i = &res.initial;
+    let b = res.rotor.blades;
+    let init = InitialConditions {
+        rotor_speed_rad_s: i.rotor_speed.rad_s(),
+        azimuth_rad: deg_to_rad(i.azimuth_deg),
+        flap_rad: per_blade_rad(&i.flap_deg, b),
+        flap_rate_rad_s: per_blade_rad(&i.flap_rate_deg_s, b),
+        induced_velocity_m_s: i.induced_velocity_m_s,
+    };
+    let spec = SimulationSpec {
+        duration_s: mv.duration_s,
+        step_rad: deg_to_rad(n.step_deg),
+        min_rotor_speed_rad_s: rpm_to_rad_s(n.min_rotor_speed_rpm),
+        max_step_s: n.max_step_s,
+        output_every_steps: n.output_every_steps,
+        settle_revs: n.settle_revs,
+    };
+    let estimate = estimate_steps(&spec, init.rotor_speed_rad_s);
+    check_run_length(res, src, &estimate)?;
+    Ok(RunSetup {
+        model,
+        maneuver,
+        init,
+        spec,
+        estimate,
+    })
+}
+
+/// Steps of settling (as the core counts them) and of the run at Ω0.
+pub fn estimate_steps(spec: &SimulationSpec, omega0_rad_s: f64) -> StepEstimate {
+    let h = spec.time_step_s(omega0_rad_s);
+    let settle_steps = if spec.settle_revs > 0 {
+        (spec.settle_revs as f64 * 2.0 * PI / (omega0_rad_s.abs() * h).max(1e-300)).round()
+    } else {
+        0.0
+    };
+    let run_steps = if h > 0.0 {
+        (spec.duration_s / h).ceil()
+    } else {
+        f64::INFINITY
+    };
+    StepEstimate {
+        settle_steps,
+        run_steps,
+    }
+}
+
+fn check_run_length(
+    res: &Resolved,
+    src: &ConfigSource,
+    est: &StepEstimate,
+) -> Result<(), ConfigError> {
+    let speed_key = match res.initial.rotor_speed {
+        RotorSpeedCfg::Rpm(_) => "initial.rotor_speed_rpm",
+        RotorSpeedCfg::RadS(_) => "initial.rotor_speed_rad_s",
+    };
+    let first_span = |keys: &[&str]| keys.iter().find_map(|k| src.value_span(k)).or(Some(0..0));
+    if est.settle_steps.is_nan() || est.settle_steps > MAX_STEPS {
+        let key = "numerics.settle_revs";
+        return Err(ConfigError::at(
+            src,
+            first_span(&[key, speed_key, "numerics.step_deg"]),
+            key,
+            format!(
+                "settling would take {:.3e} steps, more than the limit of {:.0e}",
+                est.settle_steps, MAX_STEPS
+            ),
+            "too many settling steps",
+        )
+        .with_help(
+            "settling runs numerics.settle_revs revolutions at the initial rotor speed with \
+             steps of numerics.step_deg: use fewer revolutions, a larger step, or a faster \
+             initial rotor speed",
+        ));
+    }
+    if est.total().is_nan() || est.total() > MAX_STEPS {
+        let key = "maneuver.duration_s";
+        return Err(ConfigError::at(
+            src,
+            first_span(&[key, "numerics.step_deg", "numerics.max_step_s"]),
+            key,
+            format!(
+                "the run would take about {:.3e} steps (maneuver.duration_s / time step at the \
+                 initial rotor speed, plus settling), more than the limit of {:.0e}",
+                est.total(),
+                MAX_STEPS
+            ),
+            "too many steps",
+        )
+        .with_help(
+            "shorten maneuver.duration_s, or enlarge numerics.step_deg (the azimuth step), \
+             numerics.max_step_s or lower numerics.min_rotor_speed_rpm",
+        ));
+    }
+    Ok(())
+}
+
+/// Load and combine the polar files into one table.
+fn load_table(
+    files: &[AirfoilFileCfg],
+    mirror: bool,
+    src: &ConfigSource,
+) -> Result<AirfoilTable, ConfigError> {
+    let mut polars = Vec::new();
+    let mut names = Vec::new();
+    for (i, f) in files.iter().enumerate() {
+        let key = format!("airfoil.files[{i}].path");
+        match csv::load_polars(&f.path, f.re) {
+            Ok(p) => polars.extend(p),
+            Err(e) => return Err(airfoil_error(&e, &key, &f.path, src)),
+        }
+        names.push(f.path.file_stem().map_or_else(
+            || f.path.display().to_string(),
+            |s| s.to_string_lossy().into(),
+        ));
+    }
+    AirfoilTable::new(names.join("+"), polars, mirror).map_err(|e| {
+        let span = src.value_span("airfoil.files").or(Some(0..0));
+        let mut err = ConfigError::at(
+            src,
+            span,
+            "airfoil.files",
+            format!("the airfoil table is not usable: {e}"),
+            "these polars",
+        );
+        let text = e.to_string();
+        err = if !mirror && (text.contains("180") || text.contains("span")) {
+            err.with_help(
+                "data given for 0° to 180° only (a symmetric section) needs airfoil.mirror = true",
+            )
+        } else {
+            err.with_help(
+                "each polar must cover −180° to 180° (or 0° to 180° with airfoil.mirror = true)",
+            )
+        };
+        err
+    })
+}
+
+/// An airfoil file error: at the file's line when it has one, else at the
+/// config key that names the file.
+fn airfoil_error(e: &AirfoilError, key: &str, path: &Path, src: &ConfigSource) -> ConfigError {
+    let config_span = src.value_span(key).or(Some(0..0));
+    let help = "polar CSV format: a header row alpha_deg, cl, cd[, cm][, re], then one row of \
+                numbers per angle, α strictly increasing; `#` starts a comment line";
+    if let AirfoilError::Parse { line, message, .. } = e {
+        if let Ok(text) = std::fs::read_to_string(path) {
+            let span = line_span(&text, *line);
+            let name = path.display().to_string();
+            return ConfigError {
+                message: format!("{key}: {name}: line {line}: {message}"),
+                label: message.clone(),
+                span: Some(span),
+                source: Some(Box::new(NamedSource::new(name, text).with_language("CSV"))),
+                help: Some(format!("{help} (the file is named by {key})")),
+            };
+        }
+    }
+    ConfigError::at(
+        src,
+        config_span,
+        key,
+        format!("cannot use the airfoil file: {e}"),
+        "this file",
+    )
+    .with_help(help)
+}
+
+/// Byte span of 1-based line `line` of `text` (without its line end).
+fn line_span(text: &str, line: usize) -> std::ops::Range<usize> {
+    let mut start = 0;
+    for (i, l) in text.split_inclusive('\n').enumerate() {
+        if i + 1 == line {
+            let trimmed = l.trim_end_matches(['\n', '\r']);
+            return start..start + trimmed.len();
+        }
+        start += l.len();
+    }
+    text.len()..text.len()
+}

@@ -1,0 +1,236 @@
+//! The configuration file: reading, TOML and type errors, resolution and
+//! conversion to the core's types.
+//!
+//! Pipeline: text → [`ConfigSource`] (TOML syntax, spans) → [`raw::RawConfig`]
+//! (serde, types, unknown keys) → [`Resolved`] (defaults, preset values,
+//! ranges; user units) → [`build::RunSetup`] (SI core types). Every error on
+//! the way is a [`ConfigError`] that names the key and points at its line.
+
+pub mod build;
+pub mod raw;
+pub mod resolve;
+pub mod resolved;
+pub mod schema;
+
+use std::path::Path;
+
+use crate::error::{AppError, ConfigError};
+use crate::source::{ConfigSource, SyntaxError};
+
+pub use resolved::Resolved;
+
+/// A configuration file, parsed and resolved.
+pub struct Loaded {
+    pub src: ConfigSource,
+    pub resolved: Resolved,
+}
+
+/// Read, parse and resolve the configuration at `path`.
+pub fn load(path: &Path) -> Result<Loaded, AppError> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        AppError::io(
+            format!("cannot read the configuration file {}", path.display()),
+            e,
+        )
+    })?;
+    let (src, syntax) = ConfigSource::new(path.display().to_string(), text);
+    if let Some(e) = syntax {
+        return Err(syntax_error(&src, &e).into());
+    }
+    let raw: raw::RawConfig = toml::from_str(&src.text).map_err(|e| toml_error(&src, &e))?;
+    let base_dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let resolved = resolve::resolve(&src, &raw, base_dir)?;
+    Ok(Loaded { src, resolved })
+}
+
+/// The key a syntax error is probably about: the text before `=` on the
+/// error's line, under the last `[table]` header above it.
+fn key_near(src: &ConfigSource, offset: usize) -> Option<String> {
+    let text = &src.text;
+    let offset = offset.min(text.len());
+    let line_start = text.get(..offset)?.rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text
+        .get(offset..)?
+        .find('\n')
+        .map_or(text.len(), |i| offset + i);
+    let line = text.get(line_start..line_end)?;
+    let (key, _) = line.split_once('=')?;
+    let key = key.trim().trim_matches('"');
+    if key.is_empty() || key.contains(['[', ']', '#']) {
+        return None;
+    }
+    let table = text
+        .get(..line_start)?
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('[') && !l.starts_with("[["))
+        .and_then(|l| l.strip_prefix('['))
+        .and_then(|l| l.split(']').next())
+        .map(str::trim);
+    Some(match table {
+        Some(t) if !t.is_empty() => format!("{t}.{key}"),
+        _ => key.to_string(),
+    })
+}
+
+fn syntax_error(src: &ConfigSource, e: &SyntaxError) -> ConfigError {
+    let key = key_near(src, e.span.start).unwrap_or_default();
+    let message = e.message.replace('\n', "; ");
+    let mut err = ConfigError::at(
+        src,
+        Some(e.span.clone()),
+        &key,
+        format!("TOML syntax error: {message}"),
+        "here",
+    );
+    err = err.with_help(if key.is_empty() {
+        "the file is not valid TOML (https://toml.io): check brackets, quotes and `key = value` lines"
+            .to_string()
+    } else {
+        format!(
+            "the file is not valid TOML here (https://toml.io)\n{}",
+            schema::describe(&key)
+        )
+    });
+    err
+}
+
+/// "invalid type: string \"a\", expected f64" → "wrong type: expected a
+/// number, found string \"a\"".
+fn type_message(message: &str) -> String {
+    let Some((found, expected)) = message
+        .strip_prefix("invalid type: ")
+        .and_then(|rest| rest.split_once(", expected "))
+    else {
+        return message.to_string();
+    };
+    let expected = match expected {
+        "f64" => "a number",
+        "i64" | "u64" | "usize" => "an integer",
+        "a boolean" | "bool" => "true or false",
+        other => other,
+    };
+    format!("wrong type: expected {expected}, found {found}")
+}
+
+/// Names quoted in backticks in a serde message, in order.
+fn backticked(message: &str) -> Vec<&str> {
+    message.split('`').skip(1).step_by(2).collect()
+}
+
+/// A type error, unknown key or unknown enum value from serde, located by
+/// its span and named by the key path found there.
+fn toml_error(src: &ConfigSource, e: &toml::de::Error) -> ConfigError {
+    let message = e.message().trim().replace('\n', "; ");
+    let span = e.span();
+    let path = span
+        .as_ref()
+        .and_then(|s| src.path_at(s.start))
+        .unwrap_or_default();
+    let names = backticked(&message);
+    if message.starts_with("unknown field") {
+        let unknown = names.first().copied().unwrap_or("");
+        let candidates: Vec<&str> = names.iter().skip(1).copied().collect();
+        let table = path
+            .rsplit_once('.')
+            .map_or(String::new(), |(t, _)| t.to_string());
+        let mut err = ConfigError::at(
+            src,
+            span,
+            &path,
+            "unknown key".to_string(),
+            "not a key of this table",
+        );
+        let suggestion = schema::closest(unknown, candidates.iter().copied());
+        let elsewhere = schema::paths_ending_with(unknown);
+        let where_ = if table.is_empty() {
+            "at the top level".to_string()
+        } else {
+            format!("in [{table}]")
+        };
+        if let Some(s) = suggestion {
+            err = err.with_help(format!("did you mean `{s}`?"));
+        } else if let Some(p) = elsewhere.first() {
+            err = err.with_help(format!(
+                "`{unknown}` belongs elsewhere: did you mean `{p}` (in [{}])?",
+                p.rsplit_once('.').map_or("", |(t, _)| t)
+            ));
+        }
+        return err.add_help(format!("the keys {where_} are: {}", candidates.join(", ")));
+    }
+    if message.starts_with("unknown variant") {
+        let given = names.first().copied().unwrap_or("");
+        let valid: Vec<&str> = names.iter().skip(1).copied().collect();
+        let quoted: Vec<String> = valid.iter().map(|v| format!("\"{v}\"")).collect();
+        let mut err = ConfigError::at(
+            src,
+            span,
+            &path,
+            format!(
+                "unknown value \"{given}\": must be one of {}",
+                quoted.join(", ")
+            ),
+            "unknown value",
+        )
+        .with_help(schema::describe(&path));
+        if let Some(s) = schema::closest(given, valid.iter().copied()) {
+            err = err.add_help(format!("did you mean \"{s}\"?"));
+        }
+        return err;
+    }
+    let what = type_message(&message);
+    ConfigError::at(src, span, &path, what, "wrong type").with_help(schema::describe(&path))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse_err(text: &str) -> ConfigError {
+        let (src, syn) = ConfigSource::new("t.toml", text.to_string());
+        if let Some(e) = syn {
+            return syntax_error(&src, &e);
+        }
+        match toml::from_str::<raw::RawConfig>(text) {
+            Err(e) => toml_error(&src, &e),
+            Ok(raw) => match resolve::resolve(&src, &raw, Path::new(".")) {
+                Err(e) => e,
+                Ok(_) => panic!("no error for {text:?}"),
+            },
+        }
+    }
+
+    #[test]
+    fn serde_errors_name_the_key() {
+        let e = parse_err("[rotor]\nradus_m = 3\n");
+        assert!(
+            e.message.starts_with("rotor.radus_m (line 2"),
+            "{}",
+            e.message
+        );
+        assert!(e.help.as_deref().unwrap_or("").contains("radius_m"));
+        let e = parse_err("[rotor]\nradius_m = \"big\"\n");
+        assert!(
+            e.message.contains("rotor.radius_m (line 2"),
+            "{}",
+            e.message
+        );
+        assert!(e.help.as_deref().unwrap_or("").contains("in m"));
+        let e = parse_err("[model]\ninflow = \"pit-peters\"\n");
+        assert!(e.message.contains("model.inflow"), "{}", e.message);
+        assert!(e.help.as_deref().unwrap_or("").contains("pitt-peters"));
+        let e = parse_err("radius_m = 3\n");
+        assert!(e.help.as_deref().unwrap_or("").contains("rotor.radius_m"));
+    }
+
+    #[test]
+    fn syntax_errors_name_the_key() {
+        let e = parse_err("[rotor]\nradius_m = 4.5.2\n");
+        assert!(e.message.contains("rotor.radius_m"), "{}", e.message);
+        assert!(e.message.contains("line 2"), "{}", e.message);
+    }
+}

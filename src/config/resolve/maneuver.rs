@@ -1,0 +1,220 @@
+//! `[maneuver]`: duration and the four input schedules.
+
+use autorotor_core::schedule::ScheduleError;
+use autorotor_core::units::{deg_to_rad, rad_to_deg};
+
+use crate::config::raw::{Interpolation, RawSchedule, RawShape};
+use crate::config::resolved::{ManeuverCfg, ScheduleCfg};
+use crate::error::ConfigError;
+use crate::format::user_units;
+
+use super::{unit_of, with_unit, Res, Resolver};
+
+impl Resolver<'_> {
+    pub(super) fn maneuver(&self) -> Res<ManeuverCfg> {
+        let m = &self.raw.maneuver;
+        let duration_s = m.duration_s.ok_or_else(|| {
+            self.missing("maneuver.duration_s", "the simulated time must be given")
+        })?;
+        self.check(
+            "maneuver.duration_s",
+            duration_s,
+            duration_s > 0.0 && duration_s <= 1e5,
+            "> 0 and ≤ 100000 s",
+        )?;
+        let angle_ok = |v: f64| v > -90.0 && v < 90.0;
+        let shaft = m.shaft_angle_deg.as_ref().ok_or_else(|| {
+            self.missing("maneuver.shaft_angle_deg", "the shaft angle must be given")
+        })?;
+        let shaft_angle_deg = self.schedule(
+            "maneuver.shaft_angle_deg",
+            shaft,
+            &angle_ok,
+            "> −90° and < 90°",
+        )?;
+        let airspeed = m
+            .airspeed_m_s
+            .as_ref()
+            .ok_or_else(|| self.missing("maneuver.airspeed_m_s", "the airspeed must be given"))?;
+        let airspeed_m_s = self.schedule(
+            "maneuver.airspeed_m_s",
+            airspeed,
+            &|v| (0.0..=1000.0).contains(&v),
+            "≥ 0 and ≤ 1000 m/s",
+        )?;
+        let collective_deg = match (&m.collective_deg, &self.preset) {
+            (Some(s), _) => {
+                self.schedule("maneuver.collective_deg", s, &angle_ok, "> −90° and < 90°")?
+            }
+            (None, Some(p)) => {
+                ScheduleCfg::Constant(user_units(p.collective_rad, rad_to_deg, deg_to_rad))
+            }
+            (None, None) => {
+                return Err(self.missing(
+                    "maneuver.collective_deg",
+                    "required when no preset is given",
+                ))
+            }
+        };
+        let external_torque_nm = match &m.external_torque_nm {
+            Some(s) => self.schedule(
+                "maneuver.external_torque_nm",
+                s,
+                &|v| v.abs() <= 1e9,
+                "finite with |Q_ext| ≤ 1e9 N·m",
+            )?,
+            None => ScheduleCfg::Constant(0.0),
+        };
+        Ok(ManeuverCfg {
+            duration_s,
+            shaft_angle_deg,
+            airspeed_m_s,
+            collective_deg,
+            external_torque_nm,
+        })
+    }
+
+    /// A schedule, validated by [`autorotor_core::schedule::Schedule::validate`]
+    /// and value-checked with `ok` (`range` describes it, with the unit).
+    fn schedule(
+        &self,
+        path: &str,
+        raw: &RawSchedule,
+        ok: &dyn Fn(f64) -> bool,
+        range: &str,
+    ) -> Res<ScheduleCfg> {
+        let cfg = match raw {
+            RawSchedule::Constant(v) => {
+                self.check(path, *v, ok(*v), range)?;
+                return Ok(ScheduleCfg::Constant(*v));
+            }
+            RawSchedule::Shaped(shape) => self.shape(path, shape)?,
+        };
+        if let Err(e) = cfg.to_schedule().validate() {
+            return Err(self.schedule_error(path, &cfg, &e));
+        }
+        match &cfg {
+            ScheduleCfg::Table { values, .. } => {
+                for (i, v) in values.iter().enumerate() {
+                    self.check(&format!("{path}.values[{i}]"), *v, ok(*v), range)?;
+                }
+            }
+            ScheduleCfg::Dip { base, depth, .. } => {
+                self.check(&format!("{path}.dip.base"), *base, ok(*base), range)?;
+                let bottom = base - depth;
+                if !(ok(bottom) && bottom.is_finite()) {
+                    let key = format!("{path}.dip.depth");
+                    return Err(self.invalid(
+                        &key,
+                        &[],
+                        format!(
+                            "the bottom of the dip, base − depth = {}, is out of range: must be {range}",
+                            with_unit(bottom, unit_of(path))
+                        ),
+                        format!("base − depth must be {range}"),
+                    ));
+                }
+            }
+            ScheduleCfg::Constant(_) => {}
+        }
+        Ok(cfg)
+    }
+
+    fn shape(&self, path: &str, s: &RawShape) -> Res<ScheduleCfg> {
+        if let Some(dip) = &s.dip {
+            for (key, given) in [
+                ("t_s", s.t_s.is_some()),
+                ("values", s.values.is_some()),
+                ("interpolation", s.interpolation.is_some()),
+            ] {
+                if given {
+                    return Err(self.invalid(
+                        &format!("{path}.{key}"),
+                        &[],
+                        "cannot be combined with dip: a schedule is either a table \
+                         (t_s, values, interpolation) or a dip"
+                            .into(),
+                        "remove this, or the dip".into(),
+                    ));
+                }
+            }
+            let need = |key: &str, v: Option<f64>| {
+                v.ok_or_else(|| self.missing(&format!("{path}.dip.{key}"), "required in a dip"))
+            };
+            return Ok(ScheduleCfg::Dip {
+                base: need("base", dip.base)?,
+                depth: need("depth", dip.depth)?,
+                start_s: dip.start_s.unwrap_or(0.0),
+                down_s: need("down_s", dip.down_s)?,
+                hold_s: dip.hold_s.unwrap_or(0.0),
+                up_s: need("up_s", dip.up_s)?,
+            });
+        }
+        let why = "a schedule table needs t_s and values (or a dip)";
+        let t_s = s
+            .t_s
+            .clone()
+            .ok_or_else(|| self.missing(&format!("{path}.t_s"), why))?;
+        let values = s
+            .values
+            .clone()
+            .ok_or_else(|| self.missing(&format!("{path}.values"), why))?;
+        Ok(ScheduleCfg::Table {
+            t_s,
+            values,
+            interpolation: s.interpolation.unwrap_or(Interpolation::Linear),
+        })
+    }
+
+    fn schedule_error(&self, path: &str, cfg: &ScheduleCfg, e: &ScheduleError) -> ConfigError {
+        let first_bad = |xs: &[f64], name: &str| {
+            xs.iter()
+                .position(|v| !v.is_finite())
+                .map(|i| format!("{path}.{name}[{i}]"))
+        };
+        let key = match (e, cfg) {
+            (ScheduleError::Empty, _) => format!("{path}.t_s"),
+            (ScheduleError::LengthMismatch(..), _) => format!("{path}.values"),
+            (ScheduleError::NotIncreasing { index, .. }, _) => format!("{path}.t_s[{index}]"),
+            (ScheduleError::NotFinite, ScheduleCfg::Table { t_s, values, .. }) => {
+                first_bad(t_s, "t_s")
+                    .or_else(|| first_bad(values, "values"))
+                    .unwrap_or_else(|| path.to_string())
+            }
+            (
+                ScheduleError::NotFinite | ScheduleError::BadDuration,
+                ScheduleCfg::Dip {
+                    base,
+                    depth,
+                    start_s,
+                    down_s,
+                    hold_s,
+                    up_s,
+                },
+            ) => {
+                let fields = [
+                    ("base", *base, false),
+                    ("depth", *depth, false),
+                    ("start_s", *start_s, false),
+                    ("down_s", *down_s, true),
+                    ("hold_s", *hold_s, true),
+                    ("up_s", *up_s, true),
+                ];
+                fields
+                    .iter()
+                    .find(|(_, v, dur)| !v.is_finite() || (*dur && *v < 0.0))
+                    .map_or_else(
+                        || format!("{path}.dip.down_s"),
+                        |(n, _, _)| format!("{path}.dip.{n}"),
+                    )
+            }
+            _ => path.to_string(),
+        };
+        self.invalid(
+            &key,
+            &[path],
+            format!("invalid schedule: {e}"),
+            e.to_string(),
+        )
+    }
+}

@@ -1,0 +1,285 @@
+//! From the file as written ([`RawConfig`]) to a [`Resolved`] configuration:
+//! preset values and defaults filled in, every value range-checked, every
+//! error naming its key, unit and valid range and pointing at its line.
+//!
+//! Precedence for each key: the file, then the preset, then the default.
+//! One submodule per part of the file: [`rotor`] (geometry, mass, stops),
+//! [`airfoil`], [`environment`] (atmosphere and model options),
+//! [`maneuver`] (duration and schedules), [`initial`] (initial state and
+//! numerics).
+
+mod airfoil;
+mod environment;
+mod initial;
+mod maneuver;
+mod rotor;
+
+use std::ops::Range;
+use std::path::Path;
+
+use autorotor_core::airfoil::ParametricAirfoil;
+use autorotor_core::presets::{self, Preset};
+use autorotor_core::rotor as core_rotor;
+use autorotor_core::units::{deg_to_rad, rad_to_deg};
+
+use super::raw::{RawConfig, Rotation};
+use super::resolved::{ParametricCfg, Resolved, RotorCfg, StopsCfg};
+use super::schema::{self, describe};
+use crate::error::ConfigError;
+use crate::format::{csv_num, user_units};
+use crate::source::ConfigSource;
+
+/// Highest tip speed |Ω|·R accepted at the start and tolerated during a run, m/s.
+pub const TIP_SPEED_LIMIT_M_S: f64 = 1500.0;
+
+/// Default azimuth step, degrees.
+const DEFAULT_STEP_DEG: f64 = 1.0;
+/// Default output decimation.
+const DEFAULT_OUTPUT_EVERY_STEPS: usize = 5;
+/// Default settling revolutions.
+const DEFAULT_SETTLE_REVS: usize = 20;
+/// Default tip-loss factor (the paper's B for all rotors).
+const DEFAULT_TIP_LOSS: f64 = 0.97;
+
+type Res<T> = Result<T, ConfigError>;
+
+/// A preset's rotor in user units.
+pub fn rotor_cfg_from_preset(p: &Preset) -> RotorCfg {
+    let r = &p.rotor;
+    let deg = |rad: f64| user_units(rad, rad_to_deg, deg_to_rad);
+    RotorCfg {
+        blades: r.blades,
+        radius_m: r.radius_m,
+        chord_m: r.chord_m,
+        root_cutout_m: r.root_cutout_m,
+        hinge_offset_m: r.hinge_offset_m,
+        twist_deg: deg(r.twist_rad),
+        tip_loss: r.tip_loss,
+        flap_inertia_kg_m2: r.flap_inertia_kg_m2,
+        blade_weight_moment_nm: r.blade_weight_moment_nm,
+        blade_mass_kg: r.blade_mass_kg,
+        polar_inertia_kg_m2: r.polar_inertia_kg_m2,
+        pivot_distance_m: r.pivot_distance_m,
+        rotation: match r.rotation {
+            core_rotor::Rotation::CounterClockwise => Rotation::Ccw,
+            core_rotor::Rotation::Clockwise => Rotation::Cw,
+        },
+        stops: r.flap_stops.map(|s| StopsCfg {
+            up_deg: deg(s.up_rad),
+            down_deg: deg(s.down_rad),
+            stiffness_nm_rad: s.stiffness_nm_rad,
+            damping_nm_s_rad: s.damping_nm_s_rad,
+        }),
+    }
+}
+
+/// A parametric section in user units.
+pub fn parametric_cfg(p: &ParametricAirfoil) -> ParametricCfg {
+    ParametricCfg {
+        lift_slope_per_rad: p.lift_slope_per_rad,
+        stall_deg: user_units(p.stall_rad, rad_to_deg, deg_to_rad),
+        cd0: p.cd0,
+        cd1_per_rad: p.cd1_per_rad,
+        cd2_per_rad2: p.cd2_per_rad2,
+        cd90: p.cd90,
+    }
+}
+
+/// A number with its unit, for messages.
+fn with_unit(v: f64, unit: &str) -> String {
+    let s = if !v.is_finite() {
+        format!("{v}")
+    } else {
+        let exact = csv_num(v);
+        if exact.len() <= 12 {
+            exact
+        } else {
+            crate::format::significant(v, 7)
+        }
+    };
+    match unit {
+        "" => s,
+        "deg" => format!("{s}°"),
+        u => format!("{s} {u}"),
+    }
+}
+
+fn unit_of(path: &str) -> &'static str {
+    schema::info(path).map_or("", |i| i.unit)
+}
+
+/// Resolution context.
+struct Resolver<'a> {
+    src: &'a ConfigSource,
+    raw: &'a RawConfig,
+    preset: Option<Preset>,
+    preset_rotor: Option<RotorCfg>,
+    base_dir: &'a Path,
+}
+
+/// Resolve a parsed configuration. Relative airfoil paths are taken from
+/// `base_dir` (the config file's directory).
+pub fn resolve(src: &ConfigSource, raw: &RawConfig, base_dir: &Path) -> Res<Resolved> {
+    let mut r = Resolver {
+        src,
+        raw,
+        preset: None,
+        preset_rotor: None,
+        base_dir,
+    };
+    r.preset = r.preset()?;
+    r.preset_rotor = r.preset.as_ref().map(rotor_cfg_from_preset);
+    let mut rotor = r.rotor()?;
+    let airfoil = r.airfoil()?;
+    let atmosphere = r.atmosphere()?;
+    let model = r.model()?;
+    let maneuver = r.maneuver()?;
+    let initial = r.initial(&rotor)?;
+    let numerics = r.numerics(&maneuver, &initial)?;
+    rotor.stops = r.stops(&rotor, &initial, &numerics)?;
+    Ok(Resolved {
+        preset: r.preset.as_ref().map(|p| p.name.to_string()),
+        rotor,
+        airfoil,
+        atmosphere,
+        model,
+        numerics,
+        initial,
+        maneuver,
+    })
+}
+
+impl Resolver<'_> {
+    // ---- locating and reporting ----------------------------------------
+
+    /// Where to point for `path`: its value; else the first `related` key the
+    /// file sets; else the `preset` line; else the enclosing table header;
+    /// else the start of the file.
+    fn locate(&self, path: &str, related: &[&str]) -> Option<Range<usize>> {
+        if let Some(s) = self.src.value_span(path) {
+            return Some(s);
+        }
+        for p in related {
+            if let Some(s) = self.src.value_span(p) {
+                return Some(s);
+            }
+        }
+        if self.preset.is_some() {
+            if let Some(s) = self.src.value_span("preset") {
+                return Some(s);
+            }
+        }
+        let mut parent = path;
+        while let Some((head, _)) = parent.rsplit_once('.') {
+            if let Some(s) = self.src.header_span(head) {
+                return Some(s);
+            }
+            parent = head;
+        }
+        Some(0..0)
+    }
+
+    /// Where the value of `path` came from, for messages.
+    fn origin(&self, path: &str) -> &'static str {
+        if self.src.has(path) {
+            ""
+        } else if self.preset.is_some() {
+            " (the preset's or default value)"
+        } else {
+            " (the default value)"
+        }
+    }
+
+    fn invalid(&self, path: &str, related: &[&str], what: String, label: String) -> ConfigError {
+        ConfigError::at(self.src, self.locate(path, related), path, what, label)
+            .with_help(describe(path))
+    }
+
+    /// `path = value` is outside `range` (which includes the unit).
+    fn out_of_range(&self, path: &str, related: &[&str], v: f64, range: &str) -> ConfigError {
+        let what = format!(
+            "{}{} is out of range: must be {range}",
+            with_unit(v, unit_of(path)),
+            self.origin(path)
+        );
+        self.invalid(path, related, what, format!("must be {range}"))
+    }
+
+    fn check(&self, path: &str, v: f64, ok: bool, range: &str) -> Res<()> {
+        self.check_rel(path, &[], v, ok, range)
+    }
+
+    fn check_rel(&self, path: &str, related: &[&str], v: f64, ok: bool, range: &str) -> Res<()> {
+        if ok && v.is_finite() {
+            Ok(())
+        } else {
+            Err(self.out_of_range(path, related, v, range))
+        }
+    }
+
+    /// A required key is absent.
+    fn missing(&self, path: &str, why: &str) -> ConfigError {
+        let (table, key) = path.rsplit_once('.').unwrap_or(("", path));
+        let span = self.locate_table(table);
+        let label = if self.src.header_span(table).is_some() {
+            format!("add `{key} = …` to this table")
+        } else if table.is_empty() {
+            format!("add `{key} = …`")
+        } else {
+            format!("add a [{table}] table with `{key} = …`")
+        };
+        ConfigError::at(self.src, span, path, format!("missing key: {why}"), label)
+            .with_help(describe(path))
+    }
+
+    fn locate_table(&self, table: &str) -> Option<Range<usize>> {
+        let mut t = table;
+        loop {
+            if t.is_empty() {
+                return Some(0..0);
+            }
+            if let Some(s) = self.src.header_span(t) {
+                return Some(s);
+            }
+            t = t.rsplit_once('.').map_or("", |(h, _)| h);
+        }
+    }
+
+    fn integer(&self, path: &str, v: i64, lo: i64, hi: i64) -> Res<usize> {
+        if (lo..=hi).contains(&v) {
+            Ok(usize::try_from(v).unwrap_or(0))
+        } else {
+            let range = format!("an integer {lo} to {hi}");
+            Err(self.invalid(
+                path,
+                &[],
+                format!("{v}{} is out of range: must be {range}", self.origin(path)),
+                format!("must be {range}"),
+            ))
+        }
+    }
+
+    fn preset(&self) -> Res<Option<Preset>> {
+        let Some(name) = &self.raw.preset else {
+            return Ok(None);
+        };
+        if let Some(p) = presets::find(name) {
+            return Ok(Some(p));
+        }
+        let names = presets::names();
+        let mut err = self.invalid(
+            "preset",
+            &[],
+            format!("unknown preset \"{name}\""),
+            "no such preset".into(),
+        );
+        err = err.with_help(format!(
+            "the presets are: {} (`autorotor presets` lists them)",
+            names.join(", ")
+        ));
+        if let Some(s) = schema::closest(name, names.iter().copied()) {
+            err = err.add_help(format!("did you mean \"{s}\"?"));
+        }
+        Err(err)
+    }
+}

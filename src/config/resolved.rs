@@ -1,0 +1,513 @@
+//! The resolved configuration: every value explicit (defaults and preset
+//! values filled in, ranges checked), still in the user's units.
+//!
+//! It is the single source of truth for a run: the core types are built
+//! from it ([`super::build`]) and it is written to `config.resolved.toml` by
+//! [`Resolved::to_toml`], which reads back to the same values bit for bit,
+//! so running the written file reproduces the run byte for byte.
+
+use std::path::PathBuf;
+
+use autorotor_core::schedule::{Interpolation as CoreInterpolation, Schedule};
+
+use super::raw::{
+    FlapEquation, Inflow, Interpolation, Kinematics, PerBlade, Rotation, RotorSpeedEquation,
+};
+use crate::format::{toml_float, toml_string};
+
+/// A fully resolved configuration (user units).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Resolved {
+    pub preset: Option<String>,
+    pub rotor: RotorCfg,
+    pub airfoil: AirfoilCfg,
+    pub atmosphere: AtmosphereCfg,
+    pub model: ModelCfg,
+    pub numerics: NumericsCfg,
+    pub initial: InitialCfg,
+    pub maneuver: ManeuverCfg,
+}
+
+/// `[rotor]`, SI lengths and inertias, degrees for angles.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RotorCfg {
+    pub blades: usize,
+    pub radius_m: f64,
+    pub chord_m: f64,
+    pub root_cutout_m: f64,
+    pub hinge_offset_m: f64,
+    pub twist_deg: f64,
+    pub tip_loss: f64,
+    pub flap_inertia_kg_m2: f64,
+    pub blade_weight_moment_nm: f64,
+    pub blade_mass_kg: f64,
+    pub polar_inertia_kg_m2: f64,
+    pub pivot_distance_m: f64,
+    pub rotation: Rotation,
+    pub stops: Option<StopsCfg>,
+}
+
+/// Flap stops.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StopsCfg {
+    pub up_deg: f64,
+    pub down_deg: f64,
+    pub stiffness_nm_rad: f64,
+    pub damping_nm_s_rad: f64,
+}
+
+/// `[airfoil]`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum AirfoilCfg {
+    Parametric(ParametricCfg),
+    Table {
+        files: Vec<AirfoilFileCfg>,
+        mirror: bool,
+    },
+    Linear {
+        lift_slope_per_rad: f64,
+        cd0: f64,
+        reverse_flow_fix: bool,
+    },
+}
+
+/// The parametric section in user units.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParametricCfg {
+    pub lift_slope_per_rad: f64,
+    pub stall_deg: f64,
+    pub cd0: f64,
+    pub cd1_per_rad: f64,
+    pub cd2_per_rad2: f64,
+    pub cd90: f64,
+}
+
+/// One polar file, its path made absolute.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AirfoilFileCfg {
+    pub path: PathBuf,
+    pub re: Option<f64>,
+}
+
+/// `[atmosphere]`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum AtmosphereCfg {
+    Isa {
+        altitude_m: f64,
+    },
+    Direct {
+        density_kg_m3: f64,
+        kinematic_viscosity_m2_s: f64,
+    },
+}
+
+/// `[model]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelCfg {
+    pub flap_equation: FlapEquation,
+    pub rotor_speed_equation: RotorSpeedEquation,
+    pub inflow: Inflow,
+    /// Used only with `Inflow::Prescribed`.
+    pub induced_velocity_m_s: f64,
+    pub kinematics: Kinematics,
+    pub gravity: bool,
+}
+
+/// `[numerics]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NumericsCfg {
+    pub step_deg: f64,
+    pub min_rotor_speed_rpm: f64,
+    pub max_step_s: f64,
+    pub lift_points: usize,
+    pub tip_points: usize,
+    pub output_every_steps: usize,
+    pub settle_revs: usize,
+}
+
+/// Initial rotor speed in the unit the user chose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RotorSpeedCfg {
+    Rpm(f64),
+    RadS(f64),
+}
+
+impl RotorSpeedCfg {
+    /// The speed in rad/s.
+    pub fn rad_s(self) -> f64 {
+        match self {
+            RotorSpeedCfg::Rpm(v) => autorotor_core::units::rpm_to_rad_s(v),
+            RotorSpeedCfg::RadS(v) => v,
+        }
+    }
+}
+
+/// `[initial]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InitialCfg {
+    pub rotor_speed: RotorSpeedCfg,
+    pub azimuth_deg: f64,
+    pub flap_deg: PerBlade,
+    pub flap_rate_deg_s: PerBlade,
+    pub induced_velocity_m_s: Option<f64>,
+}
+
+/// `[maneuver]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ManeuverCfg {
+    pub duration_s: f64,
+    pub shaft_angle_deg: ScheduleCfg,
+    pub airspeed_m_s: ScheduleCfg,
+    pub collective_deg: ScheduleCfg,
+    pub external_torque_nm: ScheduleCfg,
+}
+
+/// A schedule in user units.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ScheduleCfg {
+    Constant(f64),
+    Table {
+        t_s: Vec<f64>,
+        values: Vec<f64>,
+        interpolation: Interpolation,
+    },
+    Dip {
+        base: f64,
+        depth: f64,
+        start_s: f64,
+        down_s: f64,
+        hold_s: f64,
+        up_s: f64,
+    },
+}
+
+impl ScheduleCfg {
+    /// The core schedule, values still in user units (scale with
+    /// [`Schedule::scaled`]).
+    pub fn to_schedule(&self) -> Schedule {
+        match self {
+            ScheduleCfg::Constant(v) => Schedule::Constant(*v),
+            ScheduleCfg::Table {
+                t_s,
+                values,
+                interpolation,
+            } => Schedule::Table {
+                t_s: t_s.clone(),
+                values: values.clone(),
+                interpolation: match interpolation {
+                    Interpolation::Linear => CoreInterpolation::Linear,
+                    Interpolation::Smooth => CoreInterpolation::Smooth,
+                },
+            },
+            ScheduleCfg::Dip {
+                base,
+                depth,
+                start_s,
+                down_s,
+                hold_s,
+                up_s,
+            } => Schedule::Dip {
+                base: *base,
+                depth: *depth,
+                start_s: *start_s,
+                down_s: *down_s,
+                hold_s: *hold_s,
+                up_s: *up_s,
+            },
+        }
+    }
+}
+
+/// TOML text of the enums (as the user writes them).
+pub trait TomlName {
+    fn toml_name(&self) -> &'static str;
+}
+
+impl TomlName for Rotation {
+    fn toml_name(&self) -> &'static str {
+        match self {
+            Rotation::Ccw => "ccw",
+            Rotation::Cw => "cw",
+        }
+    }
+}
+impl TomlName for FlapEquation {
+    fn toml_name(&self) -> &'static str {
+        match self {
+            FlapEquation::Full => "full",
+            FlapEquation::Simple => "simple",
+        }
+    }
+}
+impl TomlName for RotorSpeedEquation {
+    fn toml_name(&self) -> &'static str {
+        match self {
+            RotorSpeedEquation::Full => "full",
+            RotorSpeedEquation::Simple => "simple",
+            RotorSpeedEquation::Fixed => "fixed",
+        }
+    }
+}
+impl TomlName for Inflow {
+    fn toml_name(&self) -> &'static str {
+        match self {
+            Inflow::PittPeters => "pitt-peters",
+            Inflow::QuasiStatic => "quasi-static",
+            Inflow::Prescribed => "prescribed",
+        }
+    }
+}
+impl TomlName for Kinematics {
+    fn toml_name(&self) -> &'static str {
+        match self {
+            Kinematics::Exact => "exact",
+            Kinematics::SmallAngle => "small-angle",
+        }
+    }
+}
+impl TomlName for Interpolation {
+    fn toml_name(&self) -> &'static str {
+        match self {
+            Interpolation::Linear => "linear",
+            Interpolation::Smooth => "smooth",
+        }
+    }
+}
+
+/// Line-by-line TOML writer (fixed key order, exact floats).
+#[derive(Default)]
+struct TomlWriter {
+    out: String,
+}
+
+impl TomlWriter {
+    fn comment(&mut self, text: &str) {
+        for line in text.lines() {
+            if line.is_empty() {
+                self.out.push_str("#\n");
+            } else {
+                self.out.push_str(&format!("# {line}\n"));
+            }
+        }
+    }
+    fn table(&mut self, name: &str) {
+        if !self.out.is_empty() {
+            self.out.push('\n');
+        }
+        self.out.push_str(&format!("[{name}]\n"));
+    }
+    fn raw(&mut self, key: &str, value: &str) {
+        self.out.push_str(&format!("{key} = {value}\n"));
+    }
+    fn float(&mut self, key: &str, v: f64) {
+        self.raw(key, &toml_float(v));
+    }
+    fn int(&mut self, key: &str, v: usize) {
+        self.raw(key, &v.to_string());
+    }
+    fn string(&mut self, key: &str, v: &str) {
+        self.raw(key, &toml_string(v));
+    }
+    fn boolean(&mut self, key: &str, v: bool) {
+        self.raw(key, if v { "true" } else { "false" });
+    }
+}
+
+fn float_array(values: &[f64]) -> String {
+    let items: Vec<String> = values.iter().map(|v| toml_float(*v)).collect();
+    format!("[{}]", items.join(", "))
+}
+
+fn per_blade(v: &PerBlade) -> String {
+    match v {
+        PerBlade::All(x) => toml_float(*x),
+        PerBlade::Each(xs) => float_array(xs),
+    }
+}
+
+fn schedule(s: &ScheduleCfg) -> String {
+    match s {
+        ScheduleCfg::Constant(v) => toml_float(*v),
+        ScheduleCfg::Table {
+            t_s,
+            values,
+            interpolation,
+        } => format!(
+            "{{ t_s = {}, values = {}, interpolation = {} }}",
+            float_array(t_s),
+            float_array(values),
+            toml_string(interpolation.toml_name())
+        ),
+        ScheduleCfg::Dip {
+            base,
+            depth,
+            start_s,
+            down_s,
+            hold_s,
+            up_s,
+        } => format!(
+            "{{ dip = {{ base = {}, depth = {}, start_s = {}, down_s = {}, hold_s = {}, up_s = {} }} }}",
+            toml_float(*base),
+            toml_float(*depth),
+            toml_float(*start_s),
+            toml_float(*down_s),
+            toml_float(*hold_s),
+            toml_float(*up_s)
+        ),
+    }
+}
+
+impl RotorCfg {
+    fn write(&self, w: &mut TomlWriter) {
+        w.table("rotor");
+        w.int("blades", self.blades);
+        w.float("radius_m", self.radius_m);
+        w.float("chord_m", self.chord_m);
+        w.float("root_cutout_m", self.root_cutout_m);
+        w.float("hinge_offset_m", self.hinge_offset_m);
+        w.float("twist_deg", self.twist_deg);
+        w.float("tip_loss", self.tip_loss);
+        w.float("flap_inertia_kg_m2", self.flap_inertia_kg_m2);
+        w.float("blade_weight_moment_nm", self.blade_weight_moment_nm);
+        w.float("blade_mass_kg", self.blade_mass_kg);
+        w.float("polar_inertia_kg_m2", self.polar_inertia_kg_m2);
+        w.float("pivot_distance_m", self.pivot_distance_m);
+        w.string("rotation", self.rotation.toml_name());
+        match &self.stops {
+            None => w.boolean("flap_stops", false),
+            Some(s) => {
+                w.boolean("flap_stops", true);
+                w.float("flap_stop_up_deg", s.up_deg);
+                w.float("flap_stop_down_deg", s.down_deg);
+                w.float("flap_stop_stiffness_nm_rad", s.stiffness_nm_rad);
+                w.float("flap_stop_damping_nm_s_rad", s.damping_nm_s_rad);
+            }
+        }
+    }
+}
+
+impl AirfoilCfg {
+    fn write(&self, w: &mut TomlWriter) {
+        w.table("airfoil");
+        match self {
+            AirfoilCfg::Parametric(p) => {
+                w.string("kind", "parametric");
+                w.float("lift_slope_per_rad", p.lift_slope_per_rad);
+                w.float("stall_deg", p.stall_deg);
+                w.float("cd0", p.cd0);
+                w.float("cd1_per_rad", p.cd1_per_rad);
+                w.float("cd2_per_rad2", p.cd2_per_rad2);
+                w.float("cd90", p.cd90);
+            }
+            AirfoilCfg::Table { files, mirror } => {
+                w.string("kind", "table");
+                let items: Vec<String> = files
+                    .iter()
+                    .map(|f| {
+                        let path = toml_string(&f.path.to_string_lossy());
+                        match f.re {
+                            Some(re) => format!("{{ path = {path}, re = {} }}", toml_float(re)),
+                            None => format!("{{ path = {path} }}"),
+                        }
+                    })
+                    .collect();
+                w.raw("files", &format!("[\n    {},\n]", items.join(",\n    ")));
+                w.boolean("mirror", *mirror);
+            }
+            AirfoilCfg::Linear {
+                lift_slope_per_rad,
+                cd0,
+                reverse_flow_fix,
+            } => {
+                w.string("kind", "linear");
+                w.float("lift_slope_per_rad", *lift_slope_per_rad);
+                w.float("cd0", *cd0);
+                w.boolean("reverse_flow_fix", *reverse_flow_fix);
+            }
+        }
+    }
+}
+
+/// A `[rotor]` + `[airfoil]` block (for `autorotor presets --show`).
+pub fn rotor_and_airfoil_toml(header: &str, rotor: &RotorCfg, airfoil: &AirfoilCfg) -> String {
+    let mut w = TomlWriter::default();
+    w.comment(header);
+    rotor.write(&mut w);
+    airfoil.write(&mut w);
+    w.out
+}
+
+impl Resolved {
+    /// The configuration as TOML, every value explicit; reads back to an
+    /// identical [`Resolved`].
+    pub fn to_toml(&self) -> String {
+        let mut w = TomlWriter::default();
+        w.comment(&format!(
+            "Resolved configuration written by autorotor {}.\n\
+             Every default and preset value is explicit; `autorotor simulate` on this\n\
+             file reproduces the run that wrote it exactly.",
+            env!("CARGO_PKG_VERSION")
+        ));
+        if let Some(p) = &self.preset {
+            w.comment("The preset below supplies nothing more: every value is set here.");
+            w.string("preset", p);
+        }
+        self.rotor.write(&mut w);
+        self.airfoil.write(&mut w);
+
+        w.table("atmosphere");
+        match &self.atmosphere {
+            AtmosphereCfg::Isa { altitude_m } => w.float("altitude_m", *altitude_m),
+            AtmosphereCfg::Direct {
+                density_kg_m3,
+                kinematic_viscosity_m2_s,
+            } => {
+                w.float("density_kg_m3", *density_kg_m3);
+                w.float("kinematic_viscosity_m2_s", *kinematic_viscosity_m2_s);
+            }
+        }
+
+        let m = &self.model;
+        w.table("model");
+        w.string("flap_equation", m.flap_equation.toml_name());
+        w.string("rotor_speed_equation", m.rotor_speed_equation.toml_name());
+        w.string("inflow", m.inflow.toml_name());
+        if m.inflow == Inflow::Prescribed {
+            w.float("induced_velocity_m_s", m.induced_velocity_m_s);
+        }
+        w.string("kinematics", m.kinematics.toml_name());
+        w.boolean("gravity", m.gravity);
+
+        let n = &self.numerics;
+        w.table("numerics");
+        w.float("step_deg", n.step_deg);
+        w.float("min_rotor_speed_rpm", n.min_rotor_speed_rpm);
+        w.float("max_step_s", n.max_step_s);
+        w.int("lift_points", n.lift_points);
+        w.int("tip_points", n.tip_points);
+        w.int("output_every_steps", n.output_every_steps);
+        w.int("settle_revs", n.settle_revs);
+
+        let i = &self.initial;
+        w.table("initial");
+        match i.rotor_speed {
+            RotorSpeedCfg::Rpm(v) => w.float("rotor_speed_rpm", v),
+            RotorSpeedCfg::RadS(v) => w.float("rotor_speed_rad_s", v),
+        }
+        w.float("azimuth_deg", i.azimuth_deg);
+        w.raw("flap_deg", &per_blade(&i.flap_deg));
+        w.raw("flap_rate_deg_s", &per_blade(&i.flap_rate_deg_s));
+        if let Some(v) = i.induced_velocity_m_s {
+            w.float("induced_velocity_m_s", v);
+        }
+
+        let mv = &self.maneuver;
+        w.table("maneuver");
+        w.float("duration_s", mv.duration_s);
+        w.raw("shaft_angle_deg", &schedule(&mv.shaft_angle_deg));
+        w.raw("airspeed_m_s", &schedule(&mv.airspeed_m_s));
+        w.raw("collective_deg", &schedule(&mv.collective_deg));
+        w.raw("external_torque_nm", &schedule(&mv.external_torque_nm));
+        w.out
+    }
+}

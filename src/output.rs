@@ -1,0 +1,419 @@
+//! Output files of `autorotor simulate`.
+//!
+//! - `history.csv`: one row per recorded step, every column's unit in its
+//!   name (see [`history_header`]).
+//! - `azimuth.csv`: each blade passing ψ = 0° and 180° (`t_s, blade,
+//!   azimuth_deg, beta_deg`).
+//! - `summary.json`: extremes, initial and final state ([`summary_json`]).
+//!
+//! Derived quantities (equations.md §5): wind-axis rotor lift
+//! $L = T\cos\alpha_s - H\sin\alpha_s$ and drag $D = T\sin\alpha_s + H\cos\alpha_s$;
+//! $C_T = T/(\rho\pi R^2(\Omega R)^2)$, $C_H$ likewise,
+//! $C_Q = -\sum Q/(\rho\pi R^2(\Omega R)^2 R)$, $\mu = V\cos\alpha_s/(\Omega R)$,
+//! $\lambda = (V\sin\alpha_s - v_i)/(\Omega R)$. The coefficients are undefined
+//! at Ω = 0: their cells are empty when $|\Omega|R < 10^{-9}$ m/s. Numbers are
+//! formatted by [`crate::format::csv_num`] (exact, deterministic; never NaN).
+
+use std::fs::File;
+use std::io::{self, BufWriter, Write};
+
+use autorotor_core::dynamics::{idx, RotorModel};
+use autorotor_core::schedule::Schedule;
+use autorotor_core::simulate::{AzimuthCrossing, Extreme, Record, Recorder, Summary};
+use autorotor_core::units::{rad_s_to_rpm, rad_to_deg, wrap_two_pi};
+use serde::Serialize;
+
+use crate::format::{csv_num, csv_opt};
+
+/// Below this tip speed (m/s) the coefficients are left empty.
+const MIN_TIP_SPEED_M_S: f64 = 1e-9;
+
+/// Column names of `history.csv` for `blades` blades.
+pub fn history_header(blades: usize) -> Vec<String> {
+    let mut h: Vec<String> = [
+        "t_s",
+        "azimuth_deg",
+        "rotor_speed_rpm",
+        "rotor_speed_rad_s",
+        "shaft_angle_deg",
+        "shaft_rate_deg_s",
+        "airspeed_m_s",
+        "collective_deg",
+        "external_torque_nm",
+        "induced_velocity_m_s",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    h.extend((1..=blades).map(|n| format!("beta_{n}_deg")));
+    h.extend((1..=blades).map(|n| format!("beta_dot_{n}_deg_s")));
+    h.extend(
+        [
+            "thrust_n",
+            "h_force_n",
+            "side_force_n",
+            "aero_torque_nm",
+            "rotor_lift_n",
+            "rotor_drag_n",
+            "c_t",
+            "c_h",
+            "c_q",
+            "mu",
+            "lambda",
+        ]
+        .iter()
+        .map(|s| s.to_string()),
+    );
+    h
+}
+
+/// Rotor-level quantities derived from one record.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Derived {
+    pub thrust_n: f64,
+    pub h_force_n: f64,
+    pub side_force_n: f64,
+    pub aero_torque_nm: f64,
+    pub rotor_lift_n: f64,
+    pub rotor_drag_n: f64,
+    pub c_t: Option<f64>,
+    pub c_h: Option<f64>,
+    pub c_q: Option<f64>,
+    pub mu: Option<f64>,
+    pub lambda: Option<f64>,
+}
+
+/// Forces in wind axes and the nondimensional coefficients of a record.
+pub fn derive(rec: &Record, model: &RotorModel) -> Derived {
+    let total = &rec.evaluation.total;
+    let u = &rec.inputs;
+    let r = &model.rotor;
+    let (sa, ca) = u.shaft_angle_rad.sin_cos();
+    let (t, h) = (total.thrust_n, total.h_force_n);
+    let omega = rec.state.get(idx::OMEGA).copied().unwrap_or(0.0);
+    let v_i = rec.state.get(idx::INFLOW).copied().unwrap_or(0.0);
+    let tip_m_s = omega * r.radius_m;
+    let mut d = Derived {
+        thrust_n: t,
+        h_force_n: h,
+        side_force_n: total.side_force_n * r.rotation.lateral_sign(),
+        aero_torque_nm: total.torque_nm,
+        rotor_lift_n: t * ca - h * sa,
+        rotor_drag_n: t * sa + h * ca,
+        ..Derived::default()
+    };
+    if tip_m_s.abs() >= MIN_TIP_SPEED_M_S {
+        let q = model.atmosphere.density_kg_m3 * r.disk_area_m2() * tip_m_s * tip_m_s;
+        d.c_t = Some(t / q);
+        d.c_h = Some(h / q);
+        d.c_q = Some(-total.torque_nm / (q * r.radius_m));
+        d.mu = Some(u.airspeed_m_s * ca / tip_m_s);
+        d.lambda = Some((u.airspeed_m_s * sa - v_i) / tip_m_s);
+    }
+    d
+}
+
+/// The angle inputs as the user gave them (degrees), sampled for the
+/// history so that a 6° collective reads `6`, not `6.000000000000001`.
+pub struct DegreeInputs {
+    pub shaft_angle_deg: Schedule,
+    pub collective_deg: Schedule,
+}
+
+/// One `history.csv` row.
+pub fn history_row(
+    rec: &Record,
+    model: &RotorModel,
+    d: &Derived,
+    degrees: Option<&DegreeInputs>,
+) -> String {
+    let b = model.blades();
+    let x = rec.state;
+    let at = |i: usize| x.get(i).copied().unwrap_or(f64::NAN);
+    let u = &rec.inputs;
+    let omega = at(idx::OMEGA);
+    let (shaft_deg, shaft_rate_deg_s, collective_deg) = match degrees {
+        Some(g) => {
+            let a = g.shaft_angle_deg.sample(rec.t_s);
+            (a.value, a.rate, g.collective_deg.sample(rec.t_s).value)
+        }
+        None => (
+            rad_to_deg(u.shaft_angle_rad),
+            rad_to_deg(u.shaft_rate_rad_s),
+            rad_to_deg(u.collective_rad),
+        ),
+    };
+    let mut cells: Vec<String> = vec![
+        csv_num(rec.t_s),
+        csv_num(rad_to_deg(wrap_two_pi(at(idx::PSI)))),
+        csv_num(rad_s_to_rpm(omega)),
+        csv_num(omega),
+        csv_num(shaft_deg),
+        csv_num(shaft_rate_deg_s),
+        csv_num(u.airspeed_m_s),
+        csv_num(collective_deg),
+        csv_num(u.external_torque_nm),
+        csv_num(at(idx::INFLOW)),
+    ];
+    cells.extend((0..b).map(|n| csv_num(rad_to_deg(at(idx::BETA0 + n)))));
+    cells.extend((0..b).map(|n| csv_num(rad_to_deg(at(idx::BETA0 + b + n)))));
+    cells.extend([
+        csv_num(d.thrust_n),
+        csv_num(d.h_force_n),
+        csv_num(d.side_force_n),
+        csv_num(d.aero_torque_nm),
+        csv_num(d.rotor_lift_n),
+        csv_num(d.rotor_drag_n),
+        csv_opt(d.c_t),
+        csv_opt(d.c_h),
+        csv_opt(d.c_q),
+        csv_opt(d.mu),
+        csv_opt(d.lambda),
+    ]);
+    cells.join(",")
+}
+
+/// A check run on every record; returns why the run must stop.
+pub trait Watchdog: Send {
+    fn check(&mut self, rec: &Record) -> Option<String>;
+    /// Called when the check failed, after the files were flushed; must not
+    /// return to the simulation (it blocks or ends the thread's work).
+    fn stop(&mut self, reason: String) -> !;
+}
+
+/// Streams records to `history.csv` and crossings to `azimuth.csv`.
+pub struct CsvRecorder {
+    model: RotorModel,
+    degrees: Option<DegreeInputs>,
+    history: BufWriter<File>,
+    azimuth: BufWriter<File>,
+    pub rows: usize,
+    pub crossings: usize,
+    /// Quantities of the last record (the final state).
+    pub last: Option<Derived>,
+    /// The first write error; writing stops there and the run reports it.
+    pub io_error: Option<io::Error>,
+    watchdog: Option<Box<dyn Watchdog>>,
+}
+
+impl CsvRecorder {
+    /// Open both files and write their headers.
+    pub fn create(
+        model: RotorModel,
+        degrees: Option<DegreeInputs>,
+        history: File,
+        azimuth: File,
+        watchdog: Option<Box<dyn Watchdog>>,
+    ) -> io::Result<CsvRecorder> {
+        let mut history = BufWriter::new(history);
+        let mut azimuth = BufWriter::new(azimuth);
+        writeln!(history, "{}", history_header(model.blades()).join(","))?;
+        writeln!(azimuth, "t_s,blade,azimuth_deg,beta_deg")?;
+        Ok(CsvRecorder {
+            model,
+            degrees,
+            history,
+            azimuth,
+            rows: 0,
+            crossings: 0,
+            last: None,
+            io_error: None,
+            watchdog,
+        })
+    }
+
+    fn write(&mut self, line: &str, history: bool) {
+        if self.io_error.is_some() {
+            return;
+        }
+        let w = if history {
+            &mut self.history
+        } else {
+            &mut self.azimuth
+        };
+        if let Err(e) = writeln!(w, "{line}") {
+            self.io_error = Some(e);
+        }
+    }
+
+    /// Flush both files; the first error of the whole run, if any.
+    pub fn finish(&mut self) -> io::Result<()> {
+        if let Some(e) = self.io_error.take() {
+            return Err(e);
+        }
+        self.history.flush()?;
+        self.azimuth.flush()
+    }
+}
+
+impl Recorder for CsvRecorder {
+    fn record(&mut self, rec: &Record) {
+        let d = derive(rec, &self.model);
+        let line = history_row(rec, &self.model, &d, self.degrees.as_ref());
+        self.write(&line, true);
+        self.rows += 1;
+        self.last = Some(d);
+        let verdict = self.watchdog.as_mut().and_then(|w| w.check(rec));
+        if let Some(reason) = verdict {
+            // Keep what was written, then hand over to the watchdog for good.
+            let _ = self.history.flush();
+            let _ = self.azimuth.flush();
+            if let Some(w) = self.watchdog.as_mut() {
+                w.stop(reason);
+            }
+        }
+    }
+
+    fn crossing(&mut self, c: &AzimuthCrossing) {
+        let azimuth_deg = if c.azimuth_rad == 0.0 { "0" } else { "180" };
+        let line = format!(
+            "{},{},{},{}",
+            csv_num(c.t_s),
+            c.blade + 1,
+            azimuth_deg,
+            csv_num(rad_to_deg(c.flap_rad))
+        );
+        self.write(&line, false);
+        self.crossings += 1;
+    }
+}
+
+/// State in user units, for `summary.json`.
+#[derive(Serialize)]
+struct StateJson {
+    rotor_speed_rpm: f64,
+    rotor_speed_rad_s: f64,
+    azimuth_deg: f64,
+    beta_deg: Vec<f64>,
+    beta_dot_deg_s: Vec<f64>,
+    induced_velocity_m_s: f64,
+}
+
+fn state_json(x: &[f64], blades: usize) -> StateJson {
+    let at = |i: usize| x.get(i).copied().unwrap_or(f64::NAN);
+    StateJson {
+        rotor_speed_rpm: rad_s_to_rpm(at(idx::OMEGA)),
+        rotor_speed_rad_s: at(idx::OMEGA),
+        azimuth_deg: rad_to_deg(wrap_two_pi(at(idx::PSI))),
+        beta_deg: (0..blades)
+            .map(|n| rad_to_deg(at(idx::BETA0 + n)))
+            .collect(),
+        beta_dot_deg_s: (0..blades)
+            .map(|n| rad_to_deg(at(idx::BETA0 + blades + n)))
+            .collect(),
+        induced_velocity_m_s: at(idx::INFLOW),
+    }
+}
+
+#[derive(Serialize)]
+struct ExtremeRpm {
+    min_rpm: f64,
+    min_t_s: f64,
+    max_rpm: f64,
+    max_t_s: f64,
+}
+
+#[derive(Serialize)]
+struct FlapExtremes {
+    blade: usize,
+    min_deg: f64,
+    min_t_s: f64,
+    max_deg: f64,
+    max_t_s: f64,
+}
+
+#[derive(Serialize)]
+struct FinalCoefficients {
+    c_t: Option<f64>,
+    mu: Option<f64>,
+    lambda: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct SummaryJson<'a> {
+    autorotor_version: &'a str,
+    preset: Option<&'a str>,
+    blades: usize,
+    steps: usize,
+    final_time_s: f64,
+    history_rows: usize,
+    azimuth_crossings: usize,
+    rotor_speed: ExtremeRpm,
+    flap: Vec<FlapExtremes>,
+    stop_contact: bool,
+    initial_state: StateJson,
+    final_state: StateJson,
+    final_coefficients: FinalCoefficients,
+}
+
+/// What `summary.json` needs beyond the core's [`Summary`].
+pub struct SummaryInput<'a> {
+    pub preset: Option<&'a str>,
+    pub blades: usize,
+    pub history_rows: usize,
+    pub azimuth_crossings: usize,
+    pub last: Option<Derived>,
+}
+
+/// The run summary as pretty-printed JSON (no wall-clock times, so the same
+/// run always gives the same text). Non-finite numbers become `null`.
+pub fn summary_json(s: &Summary, input: &SummaryInput) -> String {
+    let deg = |e: &Extreme| rad_to_deg(e.value);
+    let flap = s
+        .flap_min
+        .iter()
+        .zip(&s.flap_max)
+        .enumerate()
+        .map(|(n, (lo, hi))| FlapExtremes {
+            blade: n + 1,
+            min_deg: deg(lo),
+            min_t_s: lo.t_s,
+            max_deg: deg(hi),
+            max_t_s: hi.t_s,
+        })
+        .collect();
+    let last = input.last.unwrap_or_default();
+    let json = SummaryJson {
+        autorotor_version: env!("CARGO_PKG_VERSION"),
+        preset: input.preset,
+        blades: input.blades,
+        steps: s.steps,
+        final_time_s: s.final_time_s,
+        history_rows: input.history_rows,
+        azimuth_crossings: input.azimuth_crossings,
+        rotor_speed: ExtremeRpm {
+            min_rpm: rad_s_to_rpm(s.rotor_speed_min.value),
+            min_t_s: s.rotor_speed_min.t_s,
+            max_rpm: rad_s_to_rpm(s.rotor_speed_max.value),
+            max_t_s: s.rotor_speed_max.t_s,
+        },
+        flap,
+        stop_contact: s.stop_contact,
+        initial_state: state_json(&s.initial_state, input.blades),
+        final_state: state_json(&s.final_state, input.blades),
+        final_coefficients: FinalCoefficients {
+            c_t: last.c_t,
+            mu: last.mu,
+            lambda: last.lambda,
+        },
+    };
+    let mut text = serde_json::to_string_pretty(&json).unwrap_or_else(|e| {
+        // Serialising these plain structs cannot fail; keep a valid file anyway.
+        format!("{{\"error\": \"{e}\"}}")
+    });
+    text.push('\n');
+    text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn header_has_units() {
+        let h = history_header(3);
+        assert_eq!(h.len(), 10 + 6 + 11);
+        assert!(h.contains(&"beta_3_deg".to_string()));
+        assert!(h.contains(&"beta_dot_1_deg_s".to_string()));
+    }
+}
