@@ -142,12 +142,6 @@ pub enum AppError {
     /// The simulation failed numerically (exit code 1).
     #[error("the simulation failed: {0}")]
     Simulation(SimulationError),
-    /// The run was stopped because it ran away (exit code 1).
-    #[error("the simulation was stopped: {0}")]
-    Runaway(String),
-    /// A bug: the simulation thread ended without a result (exit code 101).
-    #[error("internal error: {0}")]
-    Internal(String),
 }
 
 impl AppError {
@@ -155,8 +149,7 @@ impl AppError {
     pub fn exit_code(&self) -> ExitCode {
         ExitCode::from(match self {
             AppError::Config(_) | AppError::Io { .. } | AppError::Usage(_) => 2,
-            AppError::Simulation(_) | AppError::Runaway(_) => 1,
-            AppError::Internal(_) => 101,
+            AppError::Simulation(_) => 1,
         })
     }
 
@@ -181,17 +174,14 @@ impl Diagnostic for AppError {
             AppError::Config(e) => e.code(),
             AppError::Io { .. } => Some(Box::new("autorotor::io")),
             AppError::Usage(_) => Some(Box::new("autorotor::usage")),
-            AppError::Simulation(_) | AppError::Runaway(_) => {
-                Some(Box::new("autorotor::simulation"))
-            }
-            AppError::Internal(_) => Some(Box::new("autorotor::internal")),
+            AppError::Simulation(_) => Some(Box::new("autorotor::simulation")),
         }
     }
 
     fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
         match self {
             AppError::Config(e) => e.help(),
-            AppError::Simulation(_) | AppError::Runaway(_) => Some(Box::new(
+            AppError::Simulation(_) => Some(Box::new(
                 "the outputs written so far are in the output directory; a smaller \
                  numerics.step_deg, a different [initial] state or milder [maneuver] inputs \
                  may help (exit code 1)",

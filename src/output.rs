@@ -173,14 +173,6 @@ pub fn history_row(
     cells.join(",")
 }
 
-/// A check run on every record; returns why the run must stop.
-pub trait Watchdog: Send {
-    fn check(&mut self, rec: &Record) -> Option<String>;
-    /// Called when the check failed, after the files were flushed; must not
-    /// return to the simulation (it blocks or ends the thread's work).
-    fn stop(&mut self, reason: String) -> !;
-}
-
 /// Streams records to `history.csv` and crossings to `azimuth.csv`.
 pub struct CsvRecorder {
     model: RotorModel,
@@ -193,7 +185,6 @@ pub struct CsvRecorder {
     pub last: Option<Derived>,
     /// The first write error; writing stops there and the run reports it.
     pub io_error: Option<io::Error>,
-    watchdog: Option<Box<dyn Watchdog>>,
 }
 
 impl CsvRecorder {
@@ -203,7 +194,6 @@ impl CsvRecorder {
         degrees: Option<DegreeInputs>,
         history: File,
         azimuth: File,
-        watchdog: Option<Box<dyn Watchdog>>,
     ) -> io::Result<CsvRecorder> {
         let mut history = BufWriter::new(history);
         let mut azimuth = BufWriter::new(azimuth);
@@ -218,7 +208,6 @@ impl CsvRecorder {
             crossings: 0,
             last: None,
             io_error: None,
-            watchdog,
         })
     }
 
@@ -253,15 +242,6 @@ impl Recorder for CsvRecorder {
         self.write(&line, true);
         self.rows += 1;
         self.last = Some(d);
-        let verdict = self.watchdog.as_mut().and_then(|w| w.check(rec));
-        if let Some(reason) = verdict {
-            // Keep what was written, then hand over to the watchdog for good.
-            let _ = self.history.flush();
-            let _ = self.azimuth.flush();
-            if let Some(w) = self.watchdog.as_mut() {
-                w.stop(reason);
-            }
-        }
     }
 
     fn crossing(&mut self, c: &AzimuthCrossing) {

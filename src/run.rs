@@ -1,24 +1,19 @@
 //! Running a simulation into an output directory.
 //!
-//! The simulation runs on a worker thread. The core has no cancellation
-//! hook, so a run that runs away (tip speed beyond
-//! [`TIP_SPEED_LIMIT_M_S`], time no longer advancing, or more than
-//! [`MAX_STEPS`] steps) is stopped by its recorder's watchdog: it flushes the
-//! files, reports to the main thread and parks; the main thread reports the
-//! failure (exit code 1) and the process ends with the worker still parked.
+//! A run that runs away (tip speed beyond the resolver's limit) or needs too
+//! many steps is stopped by the core (`SimulationError::Runaway`,
+//! `StepLimit`); the files written so far are kept and flushed, and the
+//! failure is reported with exit code 1.
 
 use std::fs::File;
 use std::path::{Path, PathBuf};
-use std::sync::mpsc::{self, Sender};
 
-use autorotor_core::dynamics::idx;
-use autorotor_core::simulate::{simulate, Record, SimulationError, Summary};
+use autorotor_core::simulate::{simulate, Summary};
 
-use crate::config::build::{RunSetup, MAX_STEPS};
-use crate::config::resolve::TIP_SPEED_LIMIT_M_S;
+use crate::config::build::RunSetup;
 use crate::config::Resolved;
 use crate::error::AppError;
-use crate::output::{summary_json, CsvRecorder, DegreeInputs, Derived, SummaryInput, Watchdog};
+use crate::output::{summary_json, CsvRecorder, DegreeInputs, Derived, SummaryInput};
 
 /// File names in the output directory.
 pub const HISTORY_CSV: &str = "history.csv";
@@ -34,57 +29,6 @@ pub struct Outcome {
     pub last: Option<Derived>,
     /// The files written, in order.
     pub files: Vec<PathBuf>,
-}
-
-enum Message {
-    Done(Result<Summary, SimulationError>, Box<CsvRecorder>),
-    Stopped(String),
-}
-
-/// Stops a run that runs away (see the module docs).
-struct RunawayGuard {
-    radius_m: f64,
-    output_every_steps: usize,
-    records: usize,
-    last_t_s: f64,
-    tx: Sender<Message>,
-}
-
-impl Watchdog for RunawayGuard {
-    fn check(&mut self, rec: &Record) -> Option<String> {
-        self.records += 1;
-        let omega = rec.state.get(idx::OMEGA).copied().unwrap_or(0.0);
-        let tip = omega.abs() * self.radius_m;
-        if tip > TIP_SPEED_LIMIT_M_S {
-            return Some(format!(
-                "at t = {} s the tip speed |Ω|·R reached {:.0} m/s, beyond the limit of {} m/s \
-                 (the rotor ran away)",
-                rec.t_s, tip, TIP_SPEED_LIMIT_M_S
-            ));
-        }
-        let steps = (self.records.saturating_sub(1) as f64) * self.output_every_steps as f64;
-        if steps > MAX_STEPS {
-            return Some(format!(
-                "more than {MAX_STEPS:.0e} steps by t = {} s (the time step became too small)",
-                rec.t_s
-            ));
-        }
-        if self.records > 1 && (rec.t_s <= self.last_t_s || rec.t_s.is_nan()) {
-            return Some(format!(
-                "time stopped advancing at t = {} s (the time step underflowed)",
-                rec.t_s
-            ));
-        }
-        self.last_t_s = rec.t_s;
-        None
-    }
-
-    fn stop(&mut self, reason: String) -> ! {
-        let _ = self.tx.send(Message::Stopped(reason));
-        loop {
-            std::thread::park();
-        }
-    }
 }
 
 fn create(path: &Path) -> Result<File, AppError> {
@@ -122,55 +66,24 @@ pub fn run(setup: RunSetup, resolved: &Resolved, out_dir: &Path) -> Result<Outco
     let history_path = out_dir.join(HISTORY_CSV);
     let azimuth_path = out_dir.join(AZIMUTH_CSV);
 
-    let (tx, rx) = mpsc::channel();
-    let guard = RunawayGuard {
-        radius_m: setup.model.rotor.radius_m,
-        output_every_steps: setup.spec.output_every_steps.max(1),
-        records: 0,
-        last_t_s: f64::NEG_INFINITY,
-        tx: tx.clone(),
-    };
     let degrees = DegreeInputs {
         shaft_angle_deg: resolved.maneuver.shaft_angle_deg.to_schedule(),
         collective_deg: resolved.maneuver.collective_deg.to_schedule(),
     };
-    let recorder = CsvRecorder::create(
+    let mut recorder = CsvRecorder::create(
         setup.model.clone(),
         Some(degrees),
         create(&history_path)?,
         create(&azimuth_path)?,
-        Some(Box::new(guard)),
     )
     .map_err(|e| AppError::io(format!("cannot write {}", history_path.display()), e))?;
-
-    let worker = std::thread::Builder::new()
-        .name("simulation".into())
-        .spawn(move || {
-            let mut recorder = Box::new(recorder);
-            let RunSetup {
-                model,
-                maneuver,
-                init,
-                spec,
-                ..
-            } = setup;
-            let result = simulate(&model, &maneuver, &init, &spec, recorder.as_mut());
-            let _ = tx.send(Message::Done(result, recorder));
-        })
-        .map_err(|e| AppError::io("cannot start the simulation thread", e))?;
-
-    let (result, mut recorder) = match rx.recv() {
-        Ok(Message::Done(result, recorder)) => {
-            let _ = worker.join();
-            (result, recorder)
-        }
-        Ok(Message::Stopped(reason)) => return Err(AppError::Runaway(reason)),
-        Err(_) => {
-            return Err(AppError::Internal(
-                "the simulation thread ended without a result".into(),
-            ))
-        }
-    };
+    let result = simulate(
+        &setup.model,
+        &setup.maneuver,
+        &setup.init,
+        &setup.spec,
+        &mut recorder,
+    );
     let flushed = recorder
         .finish()
         .map_err(|e| AppError::io(format!("cannot write {}", history_path.display()), e));

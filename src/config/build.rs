@@ -179,6 +179,8 @@ pub fn build(res: &Resolved, src: &ConfigSource) -> Result<RunSetup, ConfigError
         max_step_s: n.max_step_s,
         output_every_steps: n.output_every_steps,
         settle_revs: n.settle_revs,
+        max_tip_speed_m_s: crate::config::resolve::TIP_SPEED_LIMIT_M_S,
+        max_steps: MAX_STEPS as usize,
     };
     let estimate = estimate_steps(&spec, init.rotor_speed_rad_s);
     check_run_length(res, src, &estimate)?;

@@ -19,7 +19,12 @@ fn main() {
 
 fn model(section: Section) -> RotorModel {
     let p = presets::find("prototype-30ft").unwrap();
-    RotorModel::new(p.rotor, AeroModel::Section(section), Atmosphere::sea_level(), ModelOptions::default())
+    RotorModel::new(
+        p.rotor,
+        AeroModel::Section(section),
+        Atmosphere::sea_level(),
+        ModelOptions::default(),
+    )
 }
 
 /// A 2-Re, 1°-spaced 360° table built from the parametric section.
@@ -45,7 +50,14 @@ fn table() -> Section {
 
 fn fig14() -> Maneuver {
     Maneuver {
-        shaft_angle_rad: Schedule::Dip { base: deg_to_rad(4.0), depth: deg_to_rad(8.0), start_s: 0.5, down_s: 2.0, hold_s: 0.0, up_s: 2.0 },
+        shaft_angle_rad: Schedule::Dip {
+            base: deg_to_rad(4.0),
+            depth: deg_to_rad(8.0),
+            start_s: 0.5,
+            down_s: 2.0,
+            hold_s: 0.0,
+            up_s: 2.0,
+        },
         ..Maneuver::steady(deg_to_rad(4.0), 36.48, deg_to_rad(6.0))
     }
 }
@@ -63,7 +75,11 @@ fn state(m: &RotorModel) -> Vec<f64> {
 
 #[divan::bench(args = ["parametric", "table"])]
 fn rhs_evaluation(bencher: divan::Bencher, section: &str) {
-    let m = model(if section == "table" { table() } else { Section::Parametric(ParametricAirfoil::default()) });
+    let m = model(if section == "table" {
+        table()
+    } else {
+        Section::Parametric(ParametricAirfoil::default())
+    });
     let man = fig14();
     let sys = RotorSystem::new(&m, &man);
     let x = state(&m);
@@ -73,7 +89,11 @@ fn rhs_evaluation(bencher: divan::Bencher, section: &str) {
 
 #[divan::bench(args = ["parametric", "table"])]
 fn one_revolution(bencher: divan::Bencher, section: &str) {
-    let m = model(if section == "table" { table() } else { Section::Parametric(ParametricAirfoil::default()) });
+    let m = model(if section == "table" {
+        table()
+    } else {
+        Section::Parametric(ParametricAirfoil::default())
+    });
     let man = fig14();
     let sys = RotorSystem::new(&m, &man);
     let x0 = state(&m);
@@ -90,10 +110,18 @@ fn one_revolution(bencher: divan::Bencher, section: &str) {
 
 #[divan::bench(args = ["parametric", "table"], sample_count = 10)]
 fn fig14_manoeuvre_6s(bencher: divan::Bencher, section: &str) {
-    let m = model(if section == "table" { table() } else { Section::Parametric(ParametricAirfoil::default()) });
+    let m = model(if section == "table" {
+        table()
+    } else {
+        Section::Parametric(ParametricAirfoil::default())
+    });
     let man = fig14();
     let om0 = rpm_to_rad_s(380.0);
     let init = InitialConditions::uniform(3, om0, 0.06);
     let spec = SimulationSpec::for_rotor_speed(6.0, om0);
-    bencher.bench_local(|| simulate(&m, &man, &init, &spec, &mut NullRecorder).unwrap().steps);
+    bencher.bench_local(|| {
+        simulate(&m, &man, &init, &spec, &mut NullRecorder)
+            .unwrap()
+            .steps
+    });
 }

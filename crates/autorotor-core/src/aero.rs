@@ -53,7 +53,9 @@ impl AeroModel {
         match self {
             AeroModel::Section(Section::Parametric(p)) => p.lift_slope_per_rad,
             AeroModel::Section(Section::Table(_)) => 2.0 * std::f64::consts::PI * 0.9,
-            AeroModel::Linear { lift_slope_per_rad, .. } => *lift_slope_per_rad,
+            AeroModel::Linear {
+                lift_slope_per_rad, ..
+            } => *lift_slope_per_rad,
         }
     }
 }
@@ -229,7 +231,8 @@ pub fn blade_loads(
             let (sin_th0, cos_th0) = flow.collective_rad.sin_cos();
             for k0 in (0..stations.len()).step_by(CHUNK) {
                 // Kinematics of a chunk of stations (branch-free, vectorises).
-                let (mut ut, mut up, mut u, mut phi) = ([0.0; CHUNK], [0.0; CHUNK], [0.0; CHUNK], [0.0; CHUNK]);
+                let (mut ut, mut up, mut u, mut phi) =
+                    ([0.0; CHUNK], [0.0; CHUNK], [0.0; CHUNK], [0.0; CHUNK]);
                 let rho = &stations.rho_m[k0..k0 + CHUNK];
                 for j in 0..CHUNK {
                     ut[j] = ut0 + rho[j] * ut1;
@@ -282,7 +285,8 @@ pub fn blade_loads(
                     (ut, 1.0)
                 };
                 let fp = lift * abs_ut * (theta * ut + up);
-                let ft = lift * (theta * up * abs_ut + up * up * sgn_ut) - half_rho_c * cd0 * ut * abs_ut;
+                let ft = lift * (theta * up * abs_ut + up * up * sgn_ut)
+                    - half_rho_c * cd0 * ut * abs_ut;
                 let drag_power = half_rho_c * cd0 * ut * ut * abs_ut;
                 acc.add(stations.weight_m[k], rho, fp, ft, drag_power);
             }

@@ -36,7 +36,10 @@ impl Atmosphere {
         let h11 = 11_000.0;
         let (t_k, p_pa) = if altitude_m <= h11 {
             let t = T0_K - LAPSE_K_M * altitude_m;
-            (t, P0_PA * (t / T0_K).powf(G0_M_S2 / (R_AIR_J_KG_K * LAPSE_K_M)))
+            (
+                t,
+                P0_PA * (t / T0_K).powf(G0_M_S2 / (R_AIR_J_KG_K * LAPSE_K_M)),
+            )
         } else {
             let t11 = T0_K - LAPSE_K_M * h11;
             let p11 = P0_PA * (t11 / T0_K).powf(G0_M_S2 / (R_AIR_J_KG_K * LAPSE_K_M));

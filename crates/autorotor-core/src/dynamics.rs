@@ -99,7 +99,12 @@ impl RotorModel {
     pub const DEFAULT_LIFT_POINTS: usize = 24;
     pub const DEFAULT_TIP_POINTS: usize = 6;
 
-    pub fn new(rotor: Rotor, aero: AeroModel, atmosphere: Atmosphere, options: ModelOptions) -> Self {
+    pub fn new(
+        rotor: Rotor,
+        aero: AeroModel,
+        atmosphere: Atmosphere,
+        options: ModelOptions,
+    ) -> Self {
         let stations = Stations::new(&rotor, Self::DEFAULT_LIFT_POINTS, Self::DEFAULT_TIP_POINTS);
         RotorModel {
             rotor,
@@ -243,7 +248,8 @@ impl<'a> RotorSystem<'a> {
     pub fn disk_flow(&self, u: &Inputs) -> DiskFlow {
         let (sa, ca) = u.shaft_angle_rad.sin_cos();
         DiskFlow {
-            in_plane_m_s: u.airspeed_m_s * ca - self.model.rotor.pivot_distance_m * u.shaft_rate_rad_s,
+            in_plane_m_s: u.airspeed_m_s * ca
+                - self.model.rotor.pivot_distance_m * u.shaft_rate_rad_s,
             axial_up_m_s: u.airspeed_m_s * sa,
         }
     }
@@ -266,7 +272,9 @@ impl<'a> RotorSystem<'a> {
     #[inline]
     fn induced_velocity(&self, x: &[f64]) -> f64 {
         match self.model.options.inflow {
-            InflowModel::Prescribed { induced_velocity_m_s } => induced_velocity_m_s,
+            InflowModel::Prescribed {
+                induced_velocity_m_s,
+            } => induced_velocity_m_s,
             _ => x[idx::INFLOW],
         }
     }
@@ -303,7 +311,9 @@ impl<'a> RotorSystem<'a> {
     pub fn evaluate(&self, t_s: f64, x: &[f64]) -> Evaluation {
         let u = self.inputs(t_s);
         let v_i = self.induced_velocity(x);
-        let blades: Vec<BladeLoads> = (0..self.model.rotor.blades).map(|n| self.blade(&u, x, n)).collect();
+        let blades: Vec<BladeLoads> = (0..self.model.rotor.blades)
+            .map(|n| self.blade(&u, x, n))
+            .collect();
         let mut total = BladeLoads::default();
         for loads in &blades {
             total.add(loads);
@@ -354,7 +364,8 @@ impl<'a> RotorSystem<'a> {
                 let (sb, cb) = beta.sin_cos();
                 let (sa, ca) = u.shaft_angle_rad.sin_cos();
                 let k = ih * cb + es;
-                let specific_force = g * (ca * cb + sa * sb * cp) + u.airspeed_rate_m_s2 * (ca * sb * cp - sa * cb);
+                let specific_force =
+                    g * (ca * cb + sa * sb * cp) + u.airspeed_rate_m_s2 * (ca * sb * cp - sa * cb);
                 let rhs = m_total - k * (omega * omega * sb + 2.0 * omega * q * sp * cb)
                     + qd * cp * (ih + es * cb)
                     - q * q * sb * (es * cp * cp - ih * cb * sp * sp)
@@ -413,7 +424,8 @@ impl<'a> RotorSystem<'a> {
                     let k = ih * cb + es;
                     rhs += 2.0 * beta_dot * k * (omega * sb + q * sp * cb);
                     rhs -= q * q * j * sp * cp;
-                    rhs += qd * sp * (ih * sb * cb + es * sb + r.pivot_distance_m * (s * cb + mb_e));
+                    rhs +=
+                        qd * sp * (ih * sb * cb + es * sb + r.pivot_distance_m * (s * cb + mb_e));
                     rhs -= along_disk * sp * (mb_e + s * cb);
                 }
                 rhs / inertia
@@ -442,18 +454,31 @@ impl OdeSystem for RotorSystem<'_> {
             let psi_n = self.blade_azimuth_rad(x[idx::PSI], n);
             let beta = x[idx::BETA0 + n];
             let beta_dot = x[idx::BETA0 + b + n];
-            let loads = blade_loads(&m.rotor, &m.stations, &m.aero, m.options.kinematics, &flow, psi_n, beta, beta_dot);
+            let loads = blade_loads(
+                &m.rotor,
+                &m.stations,
+                &m.aero,
+                m.options.kinematics,
+                &flow,
+                psi_n,
+                beta,
+                beta_dot,
+            );
             torque += loads.torque_nm;
             thrust += loads.thrust_n;
             dx[idx::BETA0 + n] = beta_dot;
-            dx[idx::BETA0 + b + n] = self.flap_acceleration(&u, omega, psi_n, beta, beta_dot, loads.flap_moment_nm);
+            dx[idx::BETA0 + b + n] =
+                self.flap_acceleration(&u, omega, psi_n, beta, beta_dot, loads.flap_moment_nm);
         }
         dx[idx::PSI] = omega;
         dx[idx::OMEGA] = self.rotor_acceleration(&u, x, torque);
         dx[idx::INFLOW] = match m.options.inflow {
-            InflowModel::PittPeters if m.atmosphere.density_kg_m3 > 0.0 => {
-                pitt_peters_rate(&self.disk_flow(&u), v_i, self.thrust_per_2rho_a(thrust), m.rotor.radius_m)
-            }
+            InflowModel::PittPeters if m.atmosphere.density_kg_m3 > 0.0 => pitt_peters_rate(
+                &self.disk_flow(&u),
+                v_i,
+                self.thrust_per_2rho_a(thrust),
+                m.rotor.radius_m,
+            ),
             _ => 0.0,
         };
     }

@@ -50,7 +50,11 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     let swap = ay > ax;
     let (num, den) = if swap { (ax, ay) } else { (ay, ax) };
     if den == 0.0 {
-        return if x.is_sign_negative() { PI.copysign(y) } else { 0.0f64.copysign(y) };
+        return if x.is_sign_negative() {
+            PI.copysign(y)
+        } else {
+            0.0f64.copysign(y)
+        };
     }
     // t = num/den ∈ [0, 1]; above tan(π/8) use atan t = π/4 + atan((t−1)/(t+1)),
     // with (t−1)/(t+1) = (num−den)/(num+den): one division either way.

@@ -46,11 +46,21 @@ mod tests {
         let s: Vec<_> = (0..n)
             .map(|k| {
                 let p = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
-                (p, 0.07 - 0.05 * p.cos() - 0.02 * p.sin() - 0.003 * (2.0 * p).cos() + 0.001 * (2.0 * p).sin())
+                (
+                    p,
+                    0.07 - 0.05 * p.cos() - 0.02 * p.sin() - 0.003 * (2.0 * p).cos()
+                        + 0.001 * (2.0 * p).sin(),
+                )
             })
             .collect();
         let h = flap_harmonics(&s);
-        for (a, b) in [(h.a0, 0.07), (h.a1, 0.05), (h.b1, 0.02), (h.a2, 0.003), (h.b2, -0.001)] {
+        for (a, b) in [
+            (h.a0, 0.07),
+            (h.a1, 0.05),
+            (h.b1, 0.02),
+            (h.a2, 0.003),
+            (h.b2, -0.001),
+        ] {
             assert!((a - b).abs() < 1e-14);
         }
     }

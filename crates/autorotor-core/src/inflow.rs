@@ -88,7 +88,11 @@ pub fn solve_glauert(
     }
     let tol = 1e-13 * scale;
     // Newton, accepted only while it reduces |f|.
-    let mut v = if guess_m_s.is_finite() { guess_m_s } else { 0.0 };
+    let mut v = if guess_m_s.is_finite() {
+        guess_m_s
+    } else {
+        0.0
+    };
     let mut fv = f(v);
     for _ in 0..30 {
         if fv.abs() <= 1e-14 * scale * scale {
@@ -147,11 +151,17 @@ mod tests {
     #[test]
     fn hover_and_forward_flight() {
         // Hover: v = sqrt(T/(2ρA)).
-        let hover = DiskFlow { in_plane_m_s: 0.0, axial_up_m_s: 0.0 };
+        let hover = DiskFlow {
+            in_plane_m_s: 0.0,
+            axial_up_m_s: 0.0,
+        };
         let v = solve_glauert(&hover, 100.0, 0.0).unwrap();
         assert!((v - 10.0).abs() < 1e-10);
         // High speed: v ≈ T/(2ρA V).
-        let fast = DiskFlow { in_plane_m_s: 100.0, axial_up_m_s: 0.0 };
+        let fast = DiskFlow {
+            in_plane_m_s: 100.0,
+            axial_up_m_s: 0.0,
+        };
         let v = solve_glauert(&fast, 50.0, 3.0).unwrap();
         assert!(fast.glauert_residual(v, 50.0).abs() < 1e-10);
         assert!((v - 0.5).abs() < 1e-3);
@@ -162,11 +172,18 @@ mod tests {
 
     #[test]
     fn autogyro_upflow_unique_root() {
-        let flow = DiskFlow { in_plane_m_s: 36.4, axial_up_m_s: 2.54 };
+        let flow = DiskFlow {
+            in_plane_m_s: 36.4,
+            axial_up_m_s: 2.54,
+        };
         assert!(momentum_theory_valid(&flow, 13_000.0));
         for guess in [-50.0, 0.0, 1.0, 80.0] {
             let v = solve_glauert(&flow, 13_000.0 / (2.0 * 1.225 * 65.67), guess).unwrap();
-            assert!(flow.glauert_residual(v, 13_000.0 / (2.0 * 1.225 * 65.67)).abs() < 1e-9);
+            assert!(
+                flow.glauert_residual(v, 13_000.0 / (2.0 * 1.225 * 65.67))
+                    .abs()
+                    < 1e-9
+            );
         }
     }
 }

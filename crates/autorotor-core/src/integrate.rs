@@ -59,7 +59,12 @@ impl Rk4 {
         axpy(&mut self.tmp, x, h, &self.k3);
         sys.rhs(t + h, &self.tmp, &mut self.k4);
         let h6 = h / 6.0;
-        for (((xi, a), (b, c)), d) in x.iter_mut().zip(&self.k1).zip(self.k2.iter().zip(&self.k3)).zip(&self.k4) {
+        for (((xi, a), (b, c)), d) in x
+            .iter_mut()
+            .zip(&self.k1)
+            .zip(self.k2.iter().zip(&self.k3))
+            .zip(&self.k4)
+        {
             *xi += h6 * (a + 2.0 * (b + c) + d);
         }
     }

@@ -6,10 +6,17 @@
 
 /// §10.1 closed-form first-harmonic flapping for $\xi = x_c = 0$ with tip loss B:
 /// returns $(a_0, a_1, b_1)$.
-pub fn first_harmonic_closed_form(gamma: f64, theta: f64, lambda: f64, mu: f64, b: f64) -> (f64, f64, f64) {
+pub fn first_harmonic_closed_form(
+    gamma: f64,
+    theta: f64,
+    lambda: f64,
+    mu: f64,
+    b: f64,
+) -> (f64, f64, f64) {
     let mu2 = mu * mu;
     let a0 = gamma * (theta * (b.powi(4) / 8.0 + b * b * mu2 / 8.0) + lambda * b.powi(3) / 6.0);
-    let a1 = (8.0 / 3.0 * mu * theta / b + 2.0 * mu * lambda / (b * b)) / (1.0 - mu2 / (2.0 * b * b));
+    let a1 =
+        (8.0 / 3.0 * mu * theta / b + 2.0 * mu * lambda / (b * b)) / (1.0 - mu2 / (2.0 * b * b));
     let b1 = (4.0 / 3.0 * mu / b * a0) / (1.0 + mu2 / (2.0 * b * b));
     (a0, a1, b1)
 }
@@ -62,7 +69,11 @@ pub fn first_harmonic_general(c: &FirstHarmonicCase) -> (f64, f64, f64) {
     let (g, mu, nu2) = (c.gamma, c.mu, c.nu2);
     let m = [
         [nu2, -g * mu / 4.0 * (s.a1 - s.d0), 0.0],
-        [g * mu / 2.0 * s.a1, -(nu2 - 1.0), -g / 2.0 * (s.d1 + mu * mu / 4.0 * s.a0)],
+        [
+            g * mu / 2.0 * s.a1,
+            -(nu2 - 1.0),
+            -g / 2.0 * (s.d1 + mu * mu / 4.0 * s.a0),
+        ],
         [0.0, g / 2.0 * (s.d1 - mu * mu / 4.0 * s.a0), -(nu2 - 1.0)],
     ];
     let r = [
@@ -77,7 +88,8 @@ pub fn first_harmonic_general(c: &FirstHarmonicCase) -> (f64, f64, f64) {
 /// Cramer's rule for a 3×3 system.
 fn solve3(m: [[f64; 3]; 3], r: [f64; 3]) -> [f64; 3] {
     let det = |a: &[[f64; 3]; 3]| {
-        a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+        a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+            - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
             + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
     };
     let d = det(&m);
@@ -94,7 +106,15 @@ fn solve3(m: [[f64; 3]; 3], r: [f64; 3]) -> [f64; 3] {
 
 /// Rotor coefficients over solidity of §10.2: $(C_T/\sigma, C_H/\sigma, C_Q/\sigma)$,
 /// with $a_0, a_1, b_1$ from [`first_harmonic_closed_form`].
-pub fn rotor_coefficients(gamma: f64, a: f64, cd0: f64, theta: f64, lambda: f64, mu: f64, b: f64) -> (f64, f64, f64) {
+pub fn rotor_coefficients(
+    gamma: f64,
+    a: f64,
+    cd0: f64,
+    theta: f64,
+    lambda: f64,
+    mu: f64,
+    b: f64,
+) -> (f64, f64, f64) {
     let (a0, a1, b1) = first_harmonic_closed_form(gamma, theta, lambda, mu, b);
     let mu2 = mu * mu;
     let (b2, b3, b4) = (b * b, b.powi(3), b.powi(4));
@@ -116,7 +136,14 @@ pub fn rotor_coefficients(gamma: f64, a: f64, cd0: f64, theta: f64, lambda: f64,
 }
 
 /// Roots of $C_Q(\lambda) = 0$ (a quadratic, §10.2), ascending; empty if none.
-pub fn autorotation_inflow_roots(gamma: f64, a: f64, cd0: f64, theta: f64, mu: f64, b: f64) -> Vec<f64> {
+pub fn autorotation_inflow_roots(
+    gamma: f64,
+    a: f64,
+    cd0: f64,
+    theta: f64,
+    mu: f64,
+    b: f64,
+) -> Vec<f64> {
     // Exact quadratic through three samples.
     let f = |l: f64| rotor_coefficients(gamma, a, cd0, theta, l, mu, b).2;
     let (f0, fp, fm) = (f(0.0), f(0.01), f(-0.01));
@@ -152,7 +179,14 @@ pub fn floquet_determinant(gamma: f64, xi: f64, xc: f64, b: f64) -> f64 {
 }
 
 /// §10.4 hover response to a constant nose-up shaft rate: $(a_1, b_1)$.
-pub fn hover_pitch_rate_response(gamma: f64, q_bar: f64, xi: f64, xc: f64, b: f64, nu2: f64) -> (f64, f64) {
+pub fn hover_pitch_rate_response(
+    gamma: f64,
+    q_bar: f64,
+    xi: f64,
+    xc: f64,
+    b: f64,
+    nu2: f64,
+) -> (f64, f64) {
     let s = SpanIntegrals::new(xi, xc, b);
     let kappa = nu2 - 1.0;
     let gd = gamma / 2.0 * s.d1;
@@ -194,19 +228,39 @@ mod tests {
     #[test]
     fn general_system_reduces_to_closed_form() {
         let c = FirstHarmonicCase {
-            gamma: 5.75, theta: 0.07, lambda: 0.02, mu: 0.3, xi: 0.0, xc: 0.0, tip_loss: 0.97,
-            nu2: 1.0, q_bar: 0.0, q_dot_bar: 0.0,
+            gamma: 5.75,
+            theta: 0.07,
+            lambda: 0.02,
+            mu: 0.3,
+            xi: 0.0,
+            xc: 0.0,
+            tip_loss: 0.97,
+            nu2: 1.0,
+            q_bar: 0.0,
+            q_dot_bar: 0.0,
         };
         let (a0, a1, b1) = first_harmonic_general(&c);
         let (e0, e1, f1) = first_harmonic_closed_form(5.75, 0.07, 0.02, 0.3, 0.97);
         assert!((a0 - e0).abs() < 1e-14 && (a1 - e1).abs() < 1e-14 && (b1 - f1).abs() < 1e-14);
         // Case C 3×3 values quoted in §10.3.
         let c = FirstHarmonicCase {
-            gamma: 5.75, theta: 6f64.to_radians(), lambda: 0.01, mu: 0.2, xi: 0.02, xc: 1.0 / 15.0,
-            tip_loss: 0.97, nu2: 1.0 + 1.5 * 0.02 / 0.98, q_bar: 0.0, q_dot_bar: 0.0,
+            gamma: 5.75,
+            theta: 6f64.to_radians(),
+            lambda: 0.01,
+            mu: 0.2,
+            xi: 0.02,
+            xc: 1.0 / 15.0,
+            tip_loss: 0.97,
+            nu2: 1.0 + 1.5 * 0.02 / 0.98,
+            q_bar: 0.0,
+            q_dot_bar: 0.0,
         };
         let (a0, a1, b1) = first_harmonic_general(&c);
-        assert!((a0 - 0.073894).abs() < 1e-6 && (a1 - 0.065561).abs() < 1e-6 && (b1 - 0.017107).abs() < 1e-6);
+        assert!(
+            (a0 - 0.073894).abs() < 1e-6
+                && (a1 - 0.065561).abs() < 1e-6
+                && (b1 - 0.017107).abs() < 1e-6
+        );
     }
 
     /// §10.4: ξ = x_c = 0, B = 1 gives a1 = −16q/(γΩ), b1 = −q/Ω; det = 1.093224e-2.

@@ -100,9 +100,11 @@ pub fn all() -> Vec<Preset> {
                 cd2_per_rad2: 0.4,
                 cd90: 2.0,
             },
-            section_note: "NACA 0012 at Re 1-3e5: parametric placeholder with the paper's cd0,min = 0.016",
+            section_note:
+                "NACA 0012 at Re 1-3e5: parametric placeholder with the paper's cd0,min = 0.016",
             collective_rad: deg_to_rad(0.0),
-            operating_point: "V = 60 ft/s (18.3 m/s), theta0 = 0-2 deg, shaft angle 6.8-24 deg, up to 2500 rpm",
+            operating_point:
+                "V = 60 ft/s (18.3 m/s), theta0 = 0-2 deg, shaft angle 6.8-24 deg, up to 2500 rpm",
         }
     };
     let model_6ft = Preset {

@@ -80,8 +80,13 @@ mod tests {
         for n in 1..=40 {
             let (x, w) = gauss_legendre_on(n, 0.2, 0.97);
             let deg = 2 * n - 1;
-            let num: f64 = x.iter().zip(&w).map(|(&xi, &wi)| wi * xi.powi(deg as i32)).sum();
-            let exact = (0.97f64.powi(deg as i32 + 1) - 0.2f64.powi(deg as i32 + 1)) / (deg as f64 + 1.0);
+            let num: f64 = x
+                .iter()
+                .zip(&w)
+                .map(|(&xi, &wi)| wi * xi.powi(deg as i32))
+                .sum();
+            let exact =
+                (0.97f64.powi(deg as i32 + 1) - 0.2f64.powi(deg as i32 + 1)) / (deg as f64 + 1.0);
             assert!((num - exact).abs() < 1e-13 * exact.abs().max(1.0), "n={n}");
         }
     }

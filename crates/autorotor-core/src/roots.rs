@@ -38,10 +38,18 @@ pub fn brent(
         return Err(RootError::NonFinite { x: b });
     }
     if fa == 0.0 {
-        return Ok(Root { x: a, residual: 0.0, iterations: 0 });
+        return Ok(Root {
+            x: a,
+            residual: 0.0,
+            iterations: 0,
+        });
     }
     if fb == 0.0 {
-        return Ok(Root { x: b, residual: 0.0, iterations: 0 });
+        return Ok(Root {
+            x: b,
+            residual: 0.0,
+            iterations: 0,
+        });
     }
     if fa.signum() == fb.signum() {
         return Err(RootError::NotBracketed { fa, fb });
@@ -67,7 +75,11 @@ pub fn brent(
         let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * x_tol;
         let m = 0.5 * (c - b);
         if m.abs() <= tol || fb == 0.0 {
-            return Ok(Root { x: b, residual: fb, iterations: iteration });
+            return Ok(Root {
+                x: b,
+                residual: fb,
+                iterations: iteration,
+            });
         }
         if e.abs() >= tol && fa.abs() > fb.abs() {
             // Interpolation step.

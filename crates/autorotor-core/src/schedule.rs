@@ -271,8 +271,14 @@ mod tests {
         let a = s.sample(t - h);
         let b = s.sample(t + h);
         let m = s.sample(t);
-        assert!(((b.value - a.value) / (2.0 * h) - m.rate).abs() < 1e-6, "rate at {t}");
-        assert!(((b.rate - a.rate) / (2.0 * h) - m.accel).abs() < 1e-4, "accel at {t}");
+        assert!(
+            ((b.value - a.value) / (2.0 * h) - m.rate).abs() < 1e-6,
+            "rate at {t}"
+        );
+        assert!(
+            ((b.rate - a.rate) / (2.0 * h) - m.accel).abs() < 1e-4,
+            "accel at {t}"
+        );
     }
 
     #[test]
@@ -325,6 +331,9 @@ mod tests {
             values: vec![1.0, 2.0],
             interpolation: Interpolation::Linear,
         };
-        assert!(matches!(bad.validate(), Err(ScheduleError::NotIncreasing { .. })));
+        assert!(matches!(
+            bad.validate(),
+            Err(ScheduleError::NotIncreasing { .. })
+        ));
     }
 }

@@ -31,6 +31,11 @@ pub struct SimulationSpec {
     pub output_every_steps: usize,
     /// Revolutions at fixed Ω and frozen inputs before t = 0.
     pub settle_revs: usize,
+    /// A run whose blade-tip speed |Ω|R exceeds this stops with
+    /// [`SimulationError::Runaway`], m/s.
+    pub max_tip_speed_m_s: f64,
+    /// A run needing more steps stops with [`SimulationError::StepLimit`].
+    pub max_steps: usize,
 }
 
 impl SimulationSpec {
@@ -46,6 +51,8 @@ impl SimulationSpec {
             max_step_s: step_rad / min_rotor_speed_rad_s,
             output_every_steps: 1,
             settle_revs: 0,
+            max_tip_speed_m_s: 1500.0,
+            max_steps: 200_000_000,
         }
     }
 
@@ -172,6 +179,20 @@ pub enum SimulationError {
     },
     #[error("initial conditions: {0}")]
     Initial(String),
+    #[error("the rotor ran away: at t = {t_s} s the tip speed |Ω|R reached {tip_speed_m_s:.0} m/s, beyond the limit of {limit_m_s} m/s")]
+    Runaway {
+        t_s: f64,
+        tip_speed_m_s: f64,
+        limit_m_s: f64,
+    },
+    #[error(
+        "the run needed more than {max_steps} steps (stopped at t = {t_s} s of {duration_s} s)"
+    )]
+    StepLimit {
+        max_steps: usize,
+        t_s: f64,
+        duration_s: f64,
+    },
 }
 
 /// Quasi-static inflow: thrust averaged over the last 1/b revolution.
@@ -232,7 +253,12 @@ pub fn initial_state(
     x[idx::BETA0..idx::BETA0 + b].copy_from_slice(&init.flap_rad);
     x[idx::BETA0 + b..].copy_from_slice(&init.flap_rate_rad_s);
     x[idx::INFLOW] = match (model.options.inflow, init.induced_velocity_m_s) {
-        (InflowModel::Prescribed { induced_velocity_m_s }, _) => induced_velocity_m_s,
+        (
+            InflowModel::Prescribed {
+                induced_velocity_m_s,
+            },
+            _,
+        ) => induced_velocity_m_s,
         (_, Some(v)) => v,
         (_, None) => consistent_induced_velocity(model, maneuver, &x, 0.0)?,
     };
@@ -288,7 +314,11 @@ pub fn simulate(
     let mut x = initial_state(model, maneuver, init)?;
     let mut sys = RotorSystem::new(model, maneuver);
     let mut rk = Rk4::new(sys.dim());
-    let window_len = (2.0 * PI / (b as f64 * spec.step_rad)).round() as usize;
+    let window_len = if model.options.inflow == InflowModel::QuasiStatic {
+        (2.0 * PI / (b as f64 * spec.step_rad)).round() as usize
+    } else {
+        1
+    };
 
     // Quasi-static inflow: thrust over the last 1/b rev (continues across settling).
     let mut window = ThrustWindow::new(window_len, sys.total_loads(0.0, &x).thrust_n);
@@ -297,11 +327,20 @@ pub fn simulate(
         sys.hold_rotor_speed = true;
         sys.freeze_inputs_at_s = Some(0.0);
         let h = spec.time_step_s(x[idx::OMEGA]);
-        let n = (spec.settle_revs as f64 * 2.0 * PI / (x[idx::OMEGA].abs() * h).max(1e-300)).round() as usize;
+        let n = (spec.settle_revs as f64 * 2.0 * PI / (x[idx::OMEGA].abs() * h).max(1e-300)).round()
+            as usize;
+        if n > spec.max_steps {
+            return Err(SimulationError::StepLimit {
+                max_steps: spec.max_steps,
+                t_s: 0.0,
+                duration_s: spec.duration_s,
+            });
+        }
         for k in 0..n {
+            let last_omega = x[idx::OMEGA];
             rk.step(&sys, k as f64 * h, h, &mut x);
             update_quasi_static(&sys, 0.0, &mut x, &mut window)?;
-            check_finite(&x, 0.0, b)?;
+            check_finite(&x, 0.0, b, last_omega)?;
         }
         x[idx::PSI] = wrap_two_pi(x[idx::PSI]);
         sys.hold_rotor_speed = false;
@@ -322,10 +361,26 @@ pub fn simulate(
     let mut summary = Summary {
         steps: 0,
         final_time_s: 0.0,
-        rotor_speed_min: Extreme { value: x[idx::OMEGA], t_s: 0.0 },
-        rotor_speed_max: Extreme { value: x[idx::OMEGA], t_s: 0.0 },
-        flap_min: (0..b).map(|n| Extreme { value: x[idx::BETA0 + n], t_s: 0.0 }).collect(),
-        flap_max: (0..b).map(|n| Extreme { value: x[idx::BETA0 + n], t_s: 0.0 }).collect(),
+        rotor_speed_min: Extreme {
+            value: x[idx::OMEGA],
+            t_s: 0.0,
+        },
+        rotor_speed_max: Extreme {
+            value: x[idx::OMEGA],
+            t_s: 0.0,
+        },
+        flap_min: (0..b)
+            .map(|n| Extreme {
+                value: x[idx::BETA0 + n],
+                t_s: 0.0,
+            })
+            .collect(),
+        flap_max: (0..b)
+            .map(|n| Extreme {
+                value: x[idx::BETA0 + n],
+                t_s: 0.0,
+            })
+            .collect(),
         stop_contact: false,
         final_state: vec![],
         initial_state,
@@ -345,12 +400,31 @@ pub fn simulate(
         prev_dx.copy_from_slice(&dx);
         // dx = f(t, x) on entry; f(t + h, x_new) on return (reused next step).
         rk.step_known_start(&sys, t, h, &mut x, &mut dx);
-        let t_new = if t + h >= end * (1.0 - 1e-12) { end } else { t + h };
+        let t_new = if t + h >= end * (1.0 - 1e-12) {
+            end
+        } else {
+            t + h
+        };
         if update_quasi_static(&sys, t_new, &mut x, &mut window)? {
             sys.rhs(t_new, &x, &mut dx); // v_i changed between steps
         }
-        check_finite(&x, t_new, b)?;
+        check_finite(&x, t_new, b, prev[idx::OMEGA])?;
         step += 1;
+        let tip_speed_m_s = x[idx::OMEGA].abs() * model.rotor.radius_m;
+        if tip_speed_m_s > spec.max_tip_speed_m_s {
+            return Err(SimulationError::Runaway {
+                t_s: t_new,
+                tip_speed_m_s,
+                limit_m_s: spec.max_tip_speed_m_s,
+            });
+        }
+        if step >= spec.max_steps && t_new < end {
+            return Err(SimulationError::StepLimit {
+                max_steps: spec.max_steps,
+                t_s: t_new,
+                duration_s: end,
+            });
+        }
         report_crossings(&sys, t, h, &prev, &prev_dx, &x, &dx, recorder);
         t = t_new;
         track_extremes(&mut summary, model, t, &x);
@@ -376,23 +450,34 @@ fn update_quasi_static(
     x: &mut [f64],
     window: &mut ThrustWindow,
 ) -> Result<bool, SimulationError> {
-    if sys.model.options.inflow != InflowModel::QuasiStatic || sys.model.atmosphere.density_kg_m3 <= 0.0 {
+    if sys.model.options.inflow != InflowModel::QuasiStatic
+        || sys.model.atmosphere.density_kg_m3 <= 0.0
+    {
         return Ok(false);
     }
     window.push(sys.total_loads(t_s, x).thrust_n);
     let u = sys.inputs(t_s);
-    let v = solve_glauert(&sys.disk_flow(&u), sys.thrust_per_2rho_a(window.mean()), x[idx::INFLOW])
-        .map_err(|source| SimulationError::Inflow { t_s, source })?;
+    let v = solve_glauert(
+        &sys.disk_flow(&u),
+        sys.thrust_per_2rho_a(window.mean()),
+        x[idx::INFLOW],
+    )
+    .map_err(|source| SimulationError::Inflow { t_s, source })?;
     x[idx::INFLOW] = v;
     Ok(true)
 }
 
-fn check_finite(x: &[f64], t_s: f64, blades: usize) -> Result<(), SimulationError> {
+fn check_finite(
+    x: &[f64],
+    t_s: f64,
+    blades: usize,
+    last_omega_rad_s: f64,
+) -> Result<(), SimulationError> {
     if let Some(i) = x.iter().position(|v| !v.is_finite()) {
         return Err(SimulationError::NonFinite {
             t_s,
             what: state_name(blades, i),
-            last_omega_rad_s: x[idx::OMEGA],
+            last_omega_rad_s,
         });
     }
     Ok(())
@@ -410,10 +495,16 @@ fn track_extremes(s: &mut Summary, model: &RotorModel, t: f64, x: &[f64]) {
     for n in 0..b {
         let beta = x[idx::BETA0 + n];
         if beta < s.flap_min[n].value {
-            s.flap_min[n] = Extreme { value: beta, t_s: t };
+            s.flap_min[n] = Extreme {
+                value: beta,
+                t_s: t,
+            };
         }
         if beta > s.flap_max[n].value {
-            s.flap_max[n] = Extreme { value: beta, t_s: t };
+            s.flap_max[n] = Extreme {
+                value: beta,
+                t_s: t,
+            };
         }
         if let Some(stops) = model.rotor.flap_stops {
             if beta > stops.up_rad || beta < stops.down_rad {
@@ -469,5 +560,8 @@ fn report_crossings(
 fn hermite(y0: f64, m0: f64, y1: f64, m1: f64, s: f64) -> f64 {
     let s2 = s * s;
     let s3 = s2 * s;
-    (2.0 * s3 - 3.0 * s2 + 1.0) * y0 + (s3 - 2.0 * s2 + s) * m0 + (-2.0 * s3 + 3.0 * s2) * y1 + (s3 - s2) * m1
+    (2.0 * s3 - 3.0 * s2 + 1.0) * y0
+        + (s3 - 2.0 * s2 + s) * m0
+        + (-2.0 * s3 + 3.0 * s2) * y1
+        + (s3 - s2) * m1
 }

@@ -59,7 +59,11 @@ fn position(bl: &Blade, beta: f64, psi: f64, t: f64, rho: f64) -> [f64; 3] {
 /// 3-point Gauss over a uniform blade), hub spin energy, minus the potential
 /// of gravity and of the pivot's acceleration.
 fn lagrangian(bl: &Blade, q: &[f64], qd: &[f64], t: f64) -> f64 {
-    let gauss = [(-0.774_596_669_241_483_4, 5.0 / 9.0), (0.0, 8.0 / 9.0), (0.774_596_669_241_483_4, 5.0 / 9.0)];
+    let gauss = [
+        (-0.774_596_669_241_483_4, 5.0 / 9.0),
+        (0.0, 8.0 / 9.0),
+        (0.774_596_669_241_483_4, 5.0 / 9.0),
+    ];
     let h = 1e-5;
     let mut kinetic = 0.5 * bl.hub_inertia * qd[0] * qd[0];
     let mut potential = 0.0;
@@ -102,15 +106,20 @@ fn lagrange_accelerations(bl: &Blade, q: &[f64], qd: &[f64], t: f64) -> Vec<f64>
     let hq = 1e-4;
     let mut rhs = vec![0.0; n];
     for i in 0..n {
-        let dl_dq = (lagrangian(bl, &with(q, i, hq), qd, t) - lagrangian(bl, &with(q, i, -hq), qd, t)) / (2.0 * hq);
+        let dl_dq = (lagrangian(bl, &with(q, i, hq), qd, t)
+            - lagrangian(bl, &with(q, i, -hq), qd, t))
+            / (2.0 * hq);
         let q_fwd: Vec<f64> = q.iter().zip(qd).map(|(a, b)| a + hq * b).collect();
         let q_bwd: Vec<f64> = q.iter().zip(qd).map(|(a, b)| a - hq * b).collect();
-        let dp_dt = (momentum(&q_fwd, qd, t + hq, i) - momentum(&q_bwd, qd, t - hq, i)) / (2.0 * hq);
+        let dp_dt =
+            (momentum(&q_fwd, qd, t + hq, i) - momentum(&q_bwd, qd, t - hq, i)) / (2.0 * hq);
         rhs[i] = dl_dq - dp_dt;
     }
     // Gaussian elimination with partial pivoting.
     for c in 0..n {
-        let p = (c..n).max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs())).unwrap();
+        let p = (c..n)
+            .max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs()))
+            .unwrap();
         m.swap(c, p);
         rhs.swap(c, p);
         for r in c + 1..n {
@@ -134,7 +143,13 @@ fn full_equations_match_numerical_lagrangian() {
     let (radius, e, l) = (4.0, 0.3, 0.8);
     let l_b = radius - e;
     let mass = 20.0;
-    let bl = Blade { e, l_b, mass, pivot: l, hub_inertia: 35.0 };
+    let bl = Blade {
+        e,
+        l_b,
+        mass,
+        pivot: l,
+        hub_inertia: 35.0,
+    };
     let s_beta = mass * l_b / 2.0;
     let i_h = mass * l_b * l_b / 3.0;
     let mut rotor = Rotor {
@@ -155,31 +170,48 @@ fn full_equations_match_numerical_lagrangian() {
     };
     rotor.polar_inertia_kg_m2 = bl.hub_inertia + B as f64 * rotor.blade_polar_inertia_kg_m2(0.0);
     let options = ModelOptions {
-        inflow: InflowModel::Prescribed { induced_velocity_m_s: 0.0 },
+        inflow: InflowModel::Prescribed {
+            induced_velocity_m_s: 0.0,
+        },
         gravity_m_s2: G,
         ..ModelOptions::default()
     };
     let model = RotorModel::new(
         rotor,
         AeroModel::Section(Section::Parametric(ParametricAirfoil::default())),
-        Atmosphere { density_kg_m3: 0.0, kinematic_viscosity_m2_s: 1.5e-5 },
+        Atmosphere {
+            density_kg_m3: 0.0,
+            kinematic_viscosity_m2_s: 1.5e-5,
+        },
         options,
     );
     // The simulator's α_s(t) is a cosine-ease `Dip` matched to the sine's
     // (α, q, q̇) at t0; V(t) is linear with slope V̇.
     let t0 = 0.37;
-    let (a0, q0, qd0) = (alpha_s(t0), 0.3 * 1.7 * (1.7 * t0).cos(), -0.3 * 1.7 * 1.7 * (1.7 * t0).sin());
+    let (a0, q0, qd0) = (
+        alpha_s(t0),
+        0.3 * 1.7 * (1.7 * t0).cos(),
+        -0.3 * 1.7 * 1.7 * (1.7 * t0).sin(),
+    );
     // A Dip's cosine ease has α = base − d/2 (1 − cos πτ): choose its phase and
     // amplitude so that (α, q, q̇) at t0 equal the sine's.
     let man = Maneuver {
         shaft_angle_rad: matched_cosine(t0, a0, q0, qd0),
-        airspeed_m_s: Schedule::Table { t_s: vec![0.0, 10.0], values: vec![30.0, 30.0 + 10.0 * V_DOT], interpolation: autorotor_core::schedule::Interpolation::Linear },
+        airspeed_m_s: Schedule::Table {
+            t_s: vec![0.0, 10.0],
+            values: vec![30.0, 30.0 + 10.0 * V_DOT],
+            interpolation: autorotor_core::schedule::Interpolation::Linear,
+        },
         collective_rad: Schedule::Constant(0.1),
         external_torque_nm: Schedule::Constant(0.0),
     };
     let u = man.inputs(t0);
     assert!((u.shaft_angle_rad - a0).abs() < 1e-12 && (u.shaft_rate_rad_s - q0).abs() < 1e-12);
-    assert!((u.shaft_accel_rad_s2 - qd0).abs() < 1e-9, "{} vs {qd0}", u.shaft_accel_rad_s2);
+    assert!(
+        (u.shaft_accel_rad_s2 - qd0).abs() < 1e-9,
+        "{} vs {qd0}",
+        u.shaft_accel_rad_s2
+    );
 
     let sys = RotorSystem::new(&model, &man);
     for (psi, betas, rates, omega) in [
@@ -197,10 +229,20 @@ fn full_equations_match_numerical_lagrangian() {
         let q: Vec<f64> = std::iter::once(psi).chain(betas).collect();
         let qd: Vec<f64> = std::iter::once(omega).chain(rates).collect();
         let acc = lagrange_accelerations(&bl, &q, &qd, t0);
-        assert!(rel(dx[idx::OMEGA], acc[0]) < 1e-6 || (dx[idx::OMEGA] - acc[0]).abs() < 1e-6, "Ω̇ {} vs Lagrange {}", dx[idx::OMEGA], acc[0]);
+        assert!(
+            rel(dx[idx::OMEGA], acc[0]) < 1e-6 || (dx[idx::OMEGA] - acc[0]).abs() < 1e-6,
+            "Ω̇ {} vs Lagrange {}",
+            dx[idx::OMEGA],
+            acc[0]
+        );
         for n in 0..B {
             let ours = dx[idx::BETA0 + B + n];
-            assert!((ours - acc[1 + n]).abs() < 1e-6 * (1.0 + acc[1 + n].abs()), "β̈_{} {ours} vs Lagrange {}", n + 1, acc[1 + n]);
+            assert!(
+                (ours - acc[1 + n]).abs() < 1e-6 * (1.0 + acc[1 + n].abs()),
+                "β̈_{} {ours} vs Lagrange {}",
+                n + 1,
+                acc[1 + n]
+            );
         }
     }
 }
@@ -220,5 +262,12 @@ fn matched_cosine(t0: f64, a: f64, q: f64, qd: f64) -> Schedule {
     let start = t0 - phi / w;
     // Down phase of a Dip: α = (base − depth/2) + (depth/2)cos(ω(t − start)),
     // so depth = −2A and base = c − A give α = c − A cos(ω(t − start)).
-    Schedule::Dip { base: c - amp, depth: -2.0 * amp, start_s: start, down_s, hold_s: 0.0, up_s: down_s }
+    Schedule::Dip {
+        base: c - amp,
+        depth: -2.0 * amp,
+        start_s: start,
+        down_s,
+        hold_s: 0.0,
+        up_s: down_s,
+    }
 }

@@ -48,7 +48,10 @@ fn step_loop_does_not_allocate() {
     use autorotor_core::simulate::*;
     use autorotor_core::units::{deg_to_rad, rpm_to_rad_s};
     for inflow in [InflowModel::PittPeters, InflowModel::QuasiStatic] {
-        let model = support::prototype_model(ModelOptions { inflow, ..ModelOptions::default() });
+        let model = support::prototype_model(ModelOptions {
+            inflow,
+            ..ModelOptions::default()
+        });
         let man = Maneuver::steady(deg_to_rad(4.0), 36.48, deg_to_rad(6.0));
         let om0 = rpm_to_rad_s(380.0);
         let init = InitialConditions::uniform(3, om0, 0.06);
@@ -61,6 +64,9 @@ fn step_loop_does_not_allocate() {
         let (short, n1) = count(0.2);
         let (long, n2) = count(0.4);
         assert!(n2 > n1 + 100);
-        assert_eq!(short, long, "{inflow:?}: {short} allocations for {n1} steps, {long} for {n2}");
+        assert_eq!(
+            short, long,
+            "{inflow:?}: {short} allocations for {n1} steps, {long} for {n2}"
+        );
     }
 }

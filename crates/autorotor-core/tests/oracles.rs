@@ -22,8 +22,17 @@ fn vacuum_model(preset: &str, options: ModelOptions) -> RotorModel {
     RotorModel::new(
         rotor,
         AeroModel::Section(Section::Parametric(ParametricAirfoil::default())),
-        Atmosphere { density_kg_m3: 0.0, kinematic_viscosity_m2_s: 1.5e-5 },
-        ModelOptions { inflow: InflowModel::Prescribed { induced_velocity_m_s: 0.0 }, gravity_m_s2: 0.0, ..options },
+        Atmosphere {
+            density_kg_m3: 0.0,
+            kinematic_viscosity_m2_s: 1.5e-5,
+        },
+        ModelOptions {
+            inflow: InflowModel::Prescribed {
+                induced_velocity_m_s: 0.0,
+            },
+            gravity_m_s2: 0.0,
+            ..options
+        },
     )
 }
 
@@ -49,7 +58,10 @@ fn vacuum_drift(beta: [f64; 3], beta_dot: [f64; 3], step_deg: f64, revs: usize) 
             i_eff -= j0 - r.blade_polar_inertia_kg_m2(x[idx::BETA0 + n]);
             kin += 0.5 * r.flap_inertia_kg_m2 * x[idx::BETA0 + 3 + n].powi(2);
         }
-        (i_eff * x[idx::OMEGA], 0.5 * i_eff * x[idx::OMEGA].powi(2) + kin)
+        (
+            i_eff * x[idx::OMEGA],
+            0.5 * i_eff * x[idx::OMEGA].powi(2) + kin,
+        )
     };
     let (h0, e0) = invariants(&x);
     let mut rk = Rk4::new(sys.dim());
@@ -92,7 +104,10 @@ fn vacuum_invariants_angular_momentum_and_energy() {
 /// ½β'² + ½sin²β − κcosβ is conserved exactly.
 #[test]
 fn flap_natural_frequency_with_hinge_offset() {
-    let options = ModelOptions { rotor_speed_equation: RotorSpeedEquation::Fixed, ..ModelOptions::default() };
+    let options = ModelOptions {
+        rotor_speed_equation: RotorSpeedEquation::Fixed,
+        ..ModelOptions::default()
+    };
     let model = vacuum_model("model-3ft", options);
     let nu = model.rotor.flap_frequency_per_rev();
     assert!((nu - 1.048).abs() < 1e-3, "ν = {nu}"); // equations.md §11
@@ -133,7 +148,10 @@ fn flap_natural_frequency_with_hinge_offset() {
     // RK4 dissipates an oscillator's energy by (νΔψ)⁶/72 per step: ≈ 1e-9 of
     // it over these 1800 steps; allow 5× that for the nonlinearity. An error
     // in the K(β)Ω²sinβ term would be O(β0³) ≈ 0.2.
-    assert!(drift < 5e-9 * c0.abs(), "large-amplitude integral drift {drift:e}");
+    assert!(
+        drift < 5e-9 * c0.abs(),
+        "large-amplitude integral drift {drift:e}"
+    );
 }
 
 /// §10.4: hover, ξ = x_c = 0, B = 1: β'' + (γ/8)β' + β = 0, i.e. damping ratio
@@ -184,7 +202,10 @@ fn first_harmonic_case_a_exact_tables() {
         let (h, _) = periodic_harmonics(&model, &steady_at_mu(mu, deg_to_rad(4.0)), 14, 1.0);
         let got = [h.a0, h.a1, h.b1, h.a2, h.b2];
         for (name, (g, x)) in ["a0", "a1", "b1", "a2", "b2"].iter().zip(got.iter().zip(e)) {
-            assert!((g - x).abs() < 1.5e-6, "μ = {mu}: {name} = {g:.7} vs exact {x}");
+            assert!(
+                (g - x).abs() < 1.5e-6,
+                "μ = {mu}: {name} = {g:.7} vs exact {x}"
+            );
         }
     }
 }
@@ -198,11 +219,19 @@ fn first_harmonic_case_b_reverse_flow_fix() {
         (0.4, [0.077675, 0.097779, 0.040700]),
         (0.5, [0.082725, 0.127249, 0.053677]),
     ];
-    let model = OracleRotor::textbook(5.75).linear_model(0.02, true, 0.0).with_quadrature(40, 0);
+    let model = OracleRotor::textbook(5.75)
+        .linear_model(0.02, true, 0.0)
+        .with_quadrature(40, 0);
     for (mu, e) in exact {
         let (h, _) = periodic_harmonics(&model, &steady_at_mu(mu, deg_to_rad(4.0)), 14, 1.0);
-        for (name, (g, x)) in ["a0", "a1", "b1"].iter().zip([h.a0, h.a1, h.b1].iter().zip(e)) {
-            assert!((g - x).abs() < 1e-5, "μ = {mu}: {name} = {g:.7} vs exact {x}");
+        for (name, (g, x)) in ["a0", "a1", "b1"]
+            .iter()
+            .zip([h.a0, h.a1, h.b1].iter().zip(e))
+        {
+            assert!(
+                (g - x).abs() < 1e-5,
+                "μ = {mu}: {name} = {g:.7} vs exact {x}"
+            );
         }
     }
 }
@@ -214,20 +243,45 @@ fn first_harmonic_case_b_reverse_flow_fix() {
 #[test]
 fn first_harmonic_case_c_full_scale_like() {
     let xi = 0.02;
-    let rotor = OracleRotor { gamma: 5.75, xi, xc: 1.0 / 15.0, tip_loss: 0.97, nu2: 1.0 + 1.5 * xi / (1.0 - xi), blades: 3 };
+    let rotor = OracleRotor {
+        gamma: 5.75,
+        xi,
+        xc: 1.0 / 15.0,
+        tip_loss: 0.97,
+        nu2: 1.0 + 1.5 * xi / (1.0 - xi),
+        blades: 3,
+    };
     let model = rotor.linear_model(0.01, false, 0.0);
-    let cases = [(0.2, vec![0.073885, 0.065668, 0.017421, 0.002498, -0.000681]), (0.3, vec![0.077354, 0.101530, 0.027335])];
+    let cases = [
+        (0.2, vec![0.073885, 0.065668, 0.017421, 0.002498, -0.000681]),
+        (0.3, vec![0.077354, 0.101530, 0.027335]),
+    ];
     for (mu, e) in cases {
         let (h, _) = periodic_harmonics(&model, &steady_at_mu(mu, deg_to_rad(6.0)), 14, 1.0);
         let got = [h.a0, h.a1, h.b1, h.a2, h.b2];
         for (k, x) in e.iter().enumerate() {
-            assert!((got[k] - x).abs() < 1.5e-6, "μ = {mu}: harmonic {k} = {:.7} vs exact {x}", got[k]);
+            assert!(
+                (got[k] - x).abs() < 1.5e-6,
+                "μ = {mu}: harmonic {k} = {:.7} vs exact {x}",
+                got[k]
+            );
         }
         let fh = oracle::first_harmonic_general(&oracle::FirstHarmonicCase {
-            gamma: 5.75, theta: deg_to_rad(6.0), lambda: 0.01, mu, xi, xc: rotor.xc, tip_loss: 0.97, nu2: rotor.nu2,
-            q_bar: 0.0, q_dot_bar: 0.0,
+            gamma: 5.75,
+            theta: deg_to_rad(6.0),
+            lambda: 0.01,
+            mu,
+            xi,
+            xc: rotor.xc,
+            tip_loss: 0.97,
+            nu2: rotor.nu2,
+            q_bar: 0.0,
+            q_dot_bar: 0.0,
         });
-        assert!(rel(fh.0, h.a0) < 1e-3 && rel(fh.1, h.a1) < 5e-3 && rel(fh.2, h.b1) < 4e-2, "3×3 {fh:?} vs {h:?}");
+        assert!(
+            rel(fh.0, h.a0) < 1e-3 && rel(fh.1, h.a1) < 5e-3 && rel(fh.2, h.b1) < 4e-2,
+            "3×3 {fh:?} vs {h:?}"
+        );
     }
 }
 
@@ -242,16 +296,37 @@ fn hover_pitch_rate_response() {
     for (rotor, reference) in [
         (OracleRotor::textbook(5.75), (-0.013913, -0.005000)),
         (
-            OracleRotor { gamma: 5.75, xi: 0.05, xc: 0.15, tip_loss: 0.97, nu2: 1.0 + 1.5 * 0.05 / 0.95, blades: 3 },
+            OracleRotor {
+                gamma: 5.75,
+                xi: 0.05,
+                xc: 0.15,
+                tip_loss: 0.97,
+                nu2: 1.0 + 1.5 * 0.05 / 0.95,
+                blades: 3,
+            },
             (-0.019903, -0.002519),
         ),
     ] {
-        let (a1, b1) = oracle::hover_pitch_rate_response(5.75, q_bar, rotor.xi, rotor.xc, rotor.tip_loss, rotor.nu2);
-        assert!((a1 - reference.0).abs() < 1e-6 && (b1 - reference.1).abs() < 1e-6, "oracle ({a1}, {b1})");
+        let (a1, b1) = oracle::hover_pitch_rate_response(
+            5.75,
+            q_bar,
+            rotor.xi,
+            rotor.xc,
+            rotor.tip_loss,
+            rotor.nu2,
+        );
+        assert!(
+            (a1 - reference.0).abs() < 1e-6 && (b1 - reference.1).abs() < 1e-6,
+            "oracle ({a1}, {b1})"
+        );
         let model = rotor.linear_model(0.0, false, 0.0);
         let q = q_bar * OMEGA;
         let man = Maneuver {
-            shaft_angle_rad: Schedule::Table { t_s: vec![0.0, 100.0], values: vec![0.0, 100.0 * q], interpolation: Interpolation::Linear },
+            shaft_angle_rad: Schedule::Table {
+                t_s: vec![0.0, 100.0],
+                values: vec![0.0, 100.0 * q],
+                interpolation: Interpolation::Linear,
+            },
             ..steady_at_mu(0.0, 0.0)
         };
         let (h, _) = periodic_harmonics(&model, &man, 14, 1.0);
@@ -283,7 +358,10 @@ fn floquet_determinant_liouville() {
         let d = 1e-3;
         let c1 = run(d, 0.0);
         let c2 = run(0.0, d * OMEGA);
-        let phi = [[(c1.0 - base.0) / d, (c2.0 - base.0) / d], [(c1.1 - base.1) / d, (c2.1 - base.1) / d]];
+        let phi = [
+            [(c1.0 - base.0) / d, (c2.0 - base.0) / d],
+            [(c1.1 - base.1) / d, (c2.1 - base.1) / d],
+        ];
         phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0]
     };
     let plain = OracleRotor::textbook(5.75).linear_model(0.02, false, 0.0);
@@ -293,7 +371,9 @@ fn floquet_determinant_liouville() {
         let det = monodromy_det(&plain, mu);
         assert!(rel(det, expected) < 1e-6, "μ = {mu}: det {det:e}");
     }
-    let fixed = OracleRotor::textbook(5.75).linear_model(0.02, true, 0.0).with_quadrature(60, 0);
+    let fixed = OracleRotor::textbook(5.75)
+        .linear_model(0.02, true, 0.0)
+        .with_quadrature(60, 0);
     let det = monodromy_det(&fixed, 0.4);
     assert!((det - 1.0775e-2).abs() < 1e-6, "with fix: det {det:e}");
 }
@@ -331,17 +411,33 @@ fn averaged_coefficients(model: &RotorModel, man: &Maneuver) -> (f64, f64, f64, 
 fn energy_identity_ct_cq() {
     let cd0 = 0.01;
     for (mu, lambda) in [(0.1, 0.02), (0.25, 0.004375), (0.35, -0.01)] {
-        let rotor = OracleRotor { tip_loss: 0.97, ..OracleRotor::textbook(5.75) };
+        let rotor = OracleRotor {
+            tip_loss: 0.97,
+            ..OracleRotor::textbook(5.75)
+        };
         let model = rotor.linear_model(lambda, false, cd0);
         let sigma = model.rotor.solidity();
-        let (ct, ch, cq, cp, flap) = averaged_coefficients(&model, &steady_at_mu(mu, deg_to_rad(4.0)));
+        let (ct, ch, cq, cp, flap) =
+            averaged_coefficients(&model, &steady_at_mu(mu, deg_to_rad(4.0)));
         let balance = cq + mu * ch + lambda * ct - cp - flap;
-        assert!(balance.abs() < 1e-12 * cp.abs(), "μ = {mu}: power balance off by {balance:e}");
-        assert!(flap.abs() < 1e-8 * cp.abs(), "μ = {mu}: flap power {flap:e}");
+        assert!(
+            balance.abs() < 1e-12 * cp.abs(),
+            "μ = {mu}: power balance off by {balance:e}"
+        );
+        assert!(
+            flap.abs() < 1e-8 * cp.abs(),
+            "μ = {mu}: flap power {flap:e}"
+        );
         let identity = cq + mu * ch - (sigma * cd0 / 8.0 * (1.0 + 3.0 * mu * mu) - lambda * ct);
-        assert!(identity.abs() < 1e-8 * cp.abs(), "μ = {mu}: identity off by {identity:e}");
+        assert!(
+            identity.abs() < 1e-8 * cp.abs(),
+            "μ = {mu}: identity off by {identity:e}"
+        );
         let closed = sigma * cd0 / 8.0 * (1.0 + 3.0 * mu * mu);
-        assert!(rel(cp, closed) < 1e-9, "μ = {mu}: C_P,prof {cp:e} vs {closed:e}");
+        assert!(
+            rel(cp, closed) < 1e-9,
+            "μ = {mu}: C_P,prof {cp:e} vs {closed:e}"
+        );
     }
 }
 
@@ -356,13 +452,21 @@ fn autorotation_quadratic_reference_case() {
     let roots = oracle::autorotation_inflow_roots(gamma, 5.73, cd0, theta, mu, 0.97);
     let closed = roots.iter().copied().find(|&l| l > 0.0).unwrap();
     assert!((closed - 0.004375).abs() < 5e-7);
-    let rotor = OracleRotor { tip_loss: 0.97, ..OracleRotor::textbook(gamma) };
+    let rotor = OracleRotor {
+        tip_loss: 0.97,
+        ..OracleRotor::textbook(gamma)
+    };
     let cq_of = |lambda: f64| {
         let model = rotor.linear_model(lambda, false, cd0);
         averaged_coefficients(&model, &steady_at_mu(mu, theta)).2
     };
     let root = brent(cq_of, 0.002, 0.007, 1e-8, 50).unwrap();
     let err = rel(root.x, closed);
-    eprintln!("autorotation λ: simulated {:.6}, closed form {:.6} ({:+.2} %)", root.x, closed, 100.0 * (root.x / closed - 1.0));
+    eprintln!(
+        "autorotation λ: simulated {:.6}, closed form {:.6} ({:+.2} %)",
+        root.x,
+        closed,
+        100.0 * (root.x / closed - 1.0)
+    );
     assert!(err < 0.01, "λ = {} vs {closed}", root.x);
 }

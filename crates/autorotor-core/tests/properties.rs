@@ -55,13 +55,30 @@ proptest! {
 fn dip_run(model: &RotorModel, step_deg: f64, dip: bool) -> [f64; 3] {
     let mut man = Maneuver::steady(deg_to_rad(4.0), 36.48, deg_to_rad(6.0));
     if dip {
-        man.shaft_angle_rad =
-            Schedule::Dip { base: deg_to_rad(4.0), depth: deg_to_rad(4.0), start_s: 0.1, down_s: 0.5, hold_s: 0.0, up_s: 0.5 };
+        man.shaft_angle_rad = Schedule::Dip {
+            base: deg_to_rad(4.0),
+            depth: deg_to_rad(4.0),
+            start_s: 0.1,
+            down_s: 0.5,
+            hold_s: 0.0,
+            up_s: 0.5,
+        };
     }
     let om0 = rpm_to_rad_s(380.0);
     let spec = SimulationSpec::for_rotor_speed(1.5, om0).with_step(deg_to_rad(step_deg));
-    let s = simulate(model, &man, &InitialConditions::uniform(3, om0, 0.06), &spec, &mut NullRecorder).unwrap();
-    [s.final_state[idx::OMEGA], s.final_state[idx::BETA0], s.final_state[idx::BETA0 + 3]]
+    let s = simulate(
+        model,
+        &man,
+        &InitialConditions::uniform(3, om0, 0.06),
+        &spec,
+        &mut NullRecorder,
+    )
+    .unwrap();
+    [
+        s.final_state[idx::OMEGA],
+        s.final_state[idx::BETA0],
+        s.final_state[idx::BETA0 + 3],
+    ]
 }
 
 /// RK4 order (equations.md §8): with a smooth right-hand side (linear
@@ -72,14 +89,27 @@ fn dip_run(model: &RotorModel, step_deg: f64, dip: bool) -> [f64; 3] {
 #[test]
 fn rk4_order_under_step_halving() {
     let mut model = prototype_model(ModelOptions::default());
-    model.aero = AeroModel::Linear { lift_slope_per_rad: 5.73, cd0: 0.01, reverse_flow_fix: false };
-    let omega: Vec<f64> = [2.0, 1.0, 0.5].iter().map(|&d| dip_run(&model, d, false)[0]).collect();
+    model.aero = AeroModel::Linear {
+        lift_slope_per_rad: 5.73,
+        cd0: 0.01,
+        reverse_flow_fix: false,
+    };
+    let omega: Vec<f64> = [2.0, 1.0, 0.5]
+        .iter()
+        .map(|&d| dip_run(&model, d, false)[0])
+        .collect();
     let ratio = (omega[0] - omega[1]) / (omega[1] - omega[2]);
-    assert!((12.0..20.0).contains(&ratio), "rotor speed: ratio {ratio} ({omega:?})");
+    assert!(
+        (12.0..20.0).contains(&ratio),
+        "rotor speed: ratio {ratio} ({omega:?})"
+    );
 
     model.options.rotor_speed_equation = RotorSpeedEquation::Fixed;
     let man = Maneuver::steady(deg_to_rad(4.0), 0.3 * OMEGA * 4.572, deg_to_rad(6.0));
-    let h: Vec<_> = [4.0, 2.0, 1.0].iter().map(|&d| periodic_harmonics(&model, &man, 20, d).0).collect();
+    let h: Vec<_> = [4.0, 2.0, 1.0]
+        .iter()
+        .map(|&d| periodic_harmonics(&model, &man, 20, d).0)
+        .collect();
     let pick = |k: usize| h.iter().map(|x| [x.a0, x.a1, x.b1][k]).collect::<Vec<_>>();
     for (k, name) in ["a0", "a1", "b1"].iter().enumerate() {
         let v = pick(k);
@@ -94,14 +124,30 @@ fn rk4_order_under_step_halving() {
 fn one_degree_step_is_converged() {
     let model = prototype_model(ModelOptions::default());
     let (coarse, fine) = (dip_run(&model, 1.0, true), dip_run(&model, 0.25, true));
-    assert!(rel(coarse[0], fine[0]) < 1e-3, "Ω {} vs {}", coarse[0], fine[0]);
-    let fixed = prototype_model(ModelOptions { rotor_speed_equation: RotorSpeedEquation::Fixed, ..ModelOptions::default() });
+    assert!(
+        rel(coarse[0], fine[0]) < 1e-3,
+        "Ω {} vs {}",
+        coarse[0],
+        fine[0]
+    );
+    let fixed = prototype_model(ModelOptions {
+        rotor_speed_equation: RotorSpeedEquation::Fixed,
+        ..ModelOptions::default()
+    });
     let man = Maneuver::steady(deg_to_rad(4.0), 0.2 * OMEGA * 4.572, deg_to_rad(6.0));
     let run = |step: f64| {
-        let mut spec = SimulationSpec::for_rotor_speed(2.0 * std::f64::consts::PI / OMEGA, OMEGA).with_step(deg_to_rad(step));
+        let mut spec = SimulationSpec::for_rotor_speed(2.0 * std::f64::consts::PI / OMEGA, OMEGA)
+            .with_step(deg_to_rad(step));
         spec.settle_revs = 25;
         let mut rec = BladeOne::default();
-        simulate(&fixed, &man, &InitialConditions::uniform(3, OMEGA, 0.06), &spec, &mut rec).unwrap();
+        simulate(
+            &fixed,
+            &man,
+            &InitialConditions::uniform(3, OMEGA, 0.06),
+            &spec,
+            &mut rec,
+        )
+        .unwrap();
         rec.samples.pop(); // the endpoint closes the revolution
         autorotor_core::harmonics::flap_harmonics(&rec.samples)
     };
@@ -140,7 +186,10 @@ fn mirror_symmetry_clockwise_rotor() {
     simulate(&ccw, &man, &init, &spec, &mut a).unwrap();
     simulate(&cw, &man, &init, &spec, &mut b).unwrap();
     assert_eq!(a.history, b.history);
-    assert_eq!(Rotation::Clockwise.lateral_sign(), -Rotation::CounterClockwise.lateral_sign());
+    assert_eq!(
+        Rotation::Clockwise.lateral_sign(),
+        -Rotation::CounterClockwise.lateral_sign()
+    );
 }
 
 /// §10.5 phase lock: evenly spaced blades with identical initial conditions
@@ -150,7 +199,10 @@ fn mirror_symmetry_clockwise_rotor() {
 /// shift is a whole number of steps.
 #[test]
 fn blades_phase_lock_in_steady_flight() {
-    let model = prototype_model(ModelOptions { rotor_speed_equation: RotorSpeedEquation::Fixed, ..ModelOptions::default() });
+    let model = prototype_model(ModelOptions {
+        rotor_speed_equation: RotorSpeedEquation::Fixed,
+        ..ModelOptions::default()
+    });
     let man = Maneuver::steady(deg_to_rad(4.0), 36.48, deg_to_rad(6.0));
     let sys = RotorSystem::new(&model, &man);
     let mut x = state(&model, OMEGA, 0.06, 2.0);
@@ -168,7 +220,12 @@ fn blades_phase_lock_in_steady_flight() {
             // repeats what blade 1 does 120n steps later, i.e. (360 − 120n)
             // steps earlier in the periodic state.
             let lagged = hist[k - (360 - 120 * n)][0];
-            assert!((hist[k][n] - lagged).abs() < 1e-9, "blade {} step {k}: {} vs {lagged}", n + 1, hist[k][n]);
+            assert!(
+                (hist[k][n] - lagged).abs() < 1e-9,
+                "blade {} step {k}: {} vs {lagged}",
+                n + 1,
+                hist[k][n]
+            );
         }
     }
 }
@@ -190,11 +247,28 @@ fn rotor_speed_through_zero_stays_finite() {
     let om0 = rpm_to_rad_s(800.0);
     let spec = SimulationSpec::for_rotor_speed(8.0, om0);
     let mut rec = BladeOne::default();
-    let s = simulate(&model, &man, &InitialConditions::uniform(3, om0, 0.0), &spec, &mut rec).unwrap();
-    assert!(s.rotor_speed_min.value < -1.0, "rotor did not reverse: min Ω = {}", s.rotor_speed_min.value);
+    let s = simulate(
+        &model,
+        &man,
+        &InitialConditions::uniform(3, om0, 0.0),
+        &spec,
+        &mut rec,
+    )
+    .unwrap();
+    assert!(
+        s.rotor_speed_min.value < -1.0,
+        "rotor did not reverse: min Ω = {}",
+        s.rotor_speed_min.value
+    );
     assert!(rec.history.iter().flatten().all(|v| v.is_finite()));
-    assert!(s.stop_contact, "the blades should reach the stops while the rotor stops");
+    assert!(
+        s.stop_contact,
+        "the blades should reach the stops while the rotor stops"
+    );
     for n in 0..3 {
-        assert!(s.flap_max[n].value < deg_to_rad(30.3) && s.flap_min[n].value > deg_to_rad(-30.3), "{s:?}");
+        assert!(
+            s.flap_max[n].value < deg_to_rad(30.3) && s.flap_min[n].value > deg_to_rad(-30.3),
+            "{s:?}"
+        );
     }
 }

@@ -44,12 +44,21 @@ fn val_paper_30ft_steady_autorotation() {
     let mut spec = SimulationSpec::for_rotor_speed(40.0, om0);
     spec.settle_revs = 10;
     let mut rec = Tail::default();
-    let s = simulate(&model, &man, &InitialConditions::uniform(3, om0, 0.06), &spec, &mut rec).unwrap();
+    let s = simulate(
+        &model,
+        &man,
+        &InitialConditions::uniform(3, om0, 0.06),
+        &spec,
+        &mut rec,
+    )
+    .unwrap();
     // Revolution averages (Ω carries a 3/rev ripple of 0.16 rpm).
     let om = s.final_state[idx::OMEGA];
     let rev_s = 2.0 * std::f64::consts::PI / om;
     let mean_over = |v: &[f64], t_end: f64| {
-        let k: Vec<usize> = (0..rec.t_s.len()).filter(|&k| rec.t_s[k] >= t_end - rev_s && rec.t_s[k] < t_end).collect();
+        let k: Vec<usize> = (0..rec.t_s.len())
+            .filter(|&k| rec.t_s[k] >= t_end - rev_s && rec.t_s[k] < t_end)
+            .collect();
         k.iter().map(|&k| v[k]).sum::<f64>() / k.len() as f64
     };
     let om_mean = mean_over(&rec.omega, 40.0);
@@ -57,10 +66,14 @@ fn val_paper_30ft_steady_autorotation() {
     let drift = rad_s_to_rpm((om_mean - mean_over(&rec.omega, 35.0)).abs());
     let t_mean = mean_over(&rec.thrust_n, 40.0);
     let r = model.rotor.radius_m;
-    let ct = t_mean / (model.atmosphere.density_kg_m3 * model.rotor.disk_area_m2() * (om_mean * r).powi(2));
+    let ct = t_mean
+        / (model.atmosphere.density_kg_m3 * model.rotor.disk_area_m2() * (om_mean * r).powi(2));
     let mu = V_30FT * deg_to_rad(4.0).cos() / (om_mean * r);
     eprintln!("30 ft rotor settles at {rpm:.2} rpm, C_T = {ct:.5}, μ = {mu:.4} (paper: 380 rpm, 0.005, 0.2)");
-    assert!(drift < 0.02, "not settled: {drift} rpm change in the last 5 s");
+    assert!(
+        drift < 0.02,
+        "not settled: {drift} rpm change in the last 5 s"
+    );
     assert!(rel(rpm, 380.0) < 0.05, "rpm {rpm}");
     assert!(rel(ct, 0.005) < 0.15, "C_T {ct}");
 }
@@ -74,16 +87,34 @@ fn val_paper_30ft_steady_autorotation() {
 fn glauert_residual_at_steady_state() {
     let man = Maneuver::steady(deg_to_rad(4.0), V_30FT, deg_to_rad(6.0));
     let om = rpm_to_rad_s(376.0);
-    for (inflow, linear) in [(InflowModel::PittPeters, true), (InflowModel::QuasiStatic, false)] {
-        let mut model = prototype_model(ModelOptions { rotor_speed_equation: RotorSpeedEquation::Fixed, inflow, ..ModelOptions::default() });
+    for (inflow, linear) in [
+        (InflowModel::PittPeters, true),
+        (InflowModel::QuasiStatic, false),
+    ] {
+        let mut model = prototype_model(ModelOptions {
+            rotor_speed_equation: RotorSpeedEquation::Fixed,
+            inflow,
+            ..ModelOptions::default()
+        });
         if linear {
-            model.aero = AeroModel::Linear { lift_slope_per_rad: 5.73, cd0: 0.01, reverse_flow_fix: false };
+            model.aero = AeroModel::Linear {
+                lift_slope_per_rad: 5.73,
+                cd0: 0.01,
+                reverse_flow_fix: false,
+            };
         }
         let sys = RotorSystem::new(&model, &man);
         let mut spec = SimulationSpec::for_rotor_speed(2.0 * std::f64::consts::PI / om, om);
         spec.settle_revs = 40;
         let mut rec = Tail::default();
-        simulate(&model, &man, &InitialConditions::uniform(3, om, 0.06), &spec, &mut rec).unwrap();
+        simulate(
+            &model,
+            &man,
+            &InitialConditions::uniform(3, om, 0.06),
+            &spec,
+            &mut rec,
+        )
+        .unwrap();
         let n = rec.t_s.len() - 1; // one revolution, endpoint excluded
         let t_mean = rec.thrust_n[..n].iter().sum::<f64>() / n as f64;
         let scale = sys.thrust_per_2rho_a(t_mean);
@@ -95,8 +126,14 @@ fn glauert_residual_at_steady_state() {
                 sys.disk_flow(&u).glauert_residual(rec.induced[n], scale)
             }
         };
-        eprintln!("{inflow:?}: Glauert residual {:.2e} of T/(2ρA) = {scale:.3} m²/s²", residual / scale);
-        assert!((residual / scale).abs() <= 1e-8, "{inflow:?}: residual {residual:e} vs {scale}");
+        eprintln!(
+            "{inflow:?}: Glauert residual {:.2e} of T/(2ρA) = {scale:.3} m²/s²",
+            residual / scale
+        );
+        assert!(
+            (residual / scale).abs() <= 1e-8,
+            "{inflow:?}: residual {residual:e} vs {scale}"
+        );
     }
 }
 
@@ -131,8 +168,14 @@ fn regress_paper_manoeuvres_rpm_minima() {
     };
     let m1 = run(&dip(4.0, 1.0), 6.0);
     let m2 = run(&dip(8.0, 2.0), 8.0);
-    let (min1, min2) = (rad_s_to_rpm(m1.rotor_speed_min.value), rad_s_to_rpm(m2.rotor_speed_min.value));
-    let (end1, end2) = (rad_s_to_rpm(m1.final_state[idx::OMEGA]), rad_s_to_rpm(m2.final_state[idx::OMEGA]));
+    let (min1, min2) = (
+        rad_s_to_rpm(m1.rotor_speed_min.value),
+        rad_s_to_rpm(m2.rotor_speed_min.value),
+    );
+    let (end1, end2) = (
+        rad_s_to_rpm(m1.final_state[idx::OMEGA]),
+        rad_s_to_rpm(m2.final_state[idx::OMEGA]),
+    );
     eprintln!(
         "manoeuvre 1: min {min1:.4} rpm at {:.2} s, {end1:.4} rpm at 6 s; manoeuvre 2: min {min2:.4} rpm at {:.2} s, {end2:.4} rpm at 8 s",
         m1.rotor_speed_min.t_s, m2.rotor_speed_min.t_s
@@ -143,7 +186,10 @@ fn regress_paper_manoeuvres_rpm_minima() {
         (min2, 331.183, "manoeuvre 2 minimum"),
         (end2, 353.735, "manoeuvre 2 at 8 s"),
     ] {
-        assert!((got - want).abs() < 0.05, "{what}: {got:.4} rpm, regression value {want}");
+        assert!(
+            (got - want).abs() < 0.05,
+            "{what}: {got:.4} rpm, regression value {want}"
+        );
     }
     // Shape: manoeuvre 1 recovers towards the start, manoeuvre 2 barely does.
     assert!(end1 - min1 > 5.0 && end2 < 360.0);
@@ -154,7 +200,10 @@ fn regress_paper_manoeuvres_rpm_minima() {
 /// settled speed), to the quoted precision (±0.01°, +0.005° for rounding).
 #[test]
 fn reference_implementation_section_12_flap_harmonics() {
-    let model = prototype_model(ModelOptions { rotor_speed_equation: RotorSpeedEquation::Fixed, ..ModelOptions::default() });
+    let model = prototype_model(ModelOptions {
+        rotor_speed_equation: RotorSpeedEquation::Fixed,
+        ..ModelOptions::default()
+    });
     let man = Maneuver::steady(deg_to_rad(4.0), V_30FT, deg_to_rad(6.0));
     let om = rpm_to_rad_s(376.0);
     let mut spec = SimulationSpec::for_rotor_speed(2.0 * std::f64::consts::PI / om, om);
@@ -167,11 +216,23 @@ fn reference_implementation_section_12_flap_harmonics() {
         }
     }
     let mut rec = Blade1::default();
-    simulate(&model, &man, &InitialConditions::uniform(3, om, 0.06), &spec, &mut rec).unwrap();
+    simulate(
+        &model,
+        &man,
+        &InitialConditions::uniform(3, om, 0.06),
+        &spec,
+        &mut rec,
+    )
+    .unwrap();
     rec.0.pop();
     let h = autorotor_core::harmonics::flap_harmonics(&rec.0);
     let deg = |r: f64| r.to_degrees();
-    eprintln!("376 rpm: a0 {:.4}°, a1 {:.4}°, b1 {:.4}°", deg(h.a0), deg(h.a1), deg(h.b1));
+    eprintln!(
+        "376 rpm: a0 {:.4}°, a1 {:.4}°, b1 {:.4}°",
+        deg(h.a0),
+        deg(h.a1),
+        deg(h.b1)
+    );
     for (got, want) in [(deg(h.a0), 3.76), (deg(h.a1), 3.60), (deg(h.b1), 0.89)] {
         assert!((got - want).abs() <= 0.015, "{got} vs {want}");
     }
@@ -185,10 +246,19 @@ fn simplified_equations_agree_in_manoeuvre_1() {
     let om0 = rpm_to_rad_s(380.0);
     let init = InitialConditions::uniform(3, om0, 0.06);
     let run = |flap_equation, rotor_speed_equation| {
-        let model = prototype_model(ModelOptions { flap_equation, rotor_speed_equation, ..ModelOptions::default() });
+        let model = prototype_model(ModelOptions {
+            flap_equation,
+            rotor_speed_equation,
+            ..ModelOptions::default()
+        });
         let mut spec = SimulationSpec::for_rotor_speed(4.0, om0);
         spec.settle_revs = 20;
-        rad_s_to_rpm(simulate(&model, &dip(4.0, 1.0), &init, &spec, &mut NullRecorder).unwrap().rotor_speed_min.value)
+        rad_s_to_rpm(
+            simulate(&model, &dip(4.0, 1.0), &init, &spec, &mut NullRecorder)
+                .unwrap()
+                .rotor_speed_min
+                .value,
+        )
     };
     let full = run(FlapEquation::Full, RotorSpeedEquation::Full);
     let simple = run(FlapEquation::Simple, RotorSpeedEquation::Simple);
@@ -207,7 +277,9 @@ fn regress_30ft_with_sandia_naca0015_tables() {
     let Some(dir) = sandia_dir() else { return };
     let mut polars = vec![];
     for re in [360_000.0, 700_000.0, 1_000_000.0, 2_000_000.0, 5_000_000.0] {
-        polars.extend(csv::load_polars(&dir.join(format!("naca0015_Re{}.csv", re as u64)), Some(re)).unwrap());
+        polars.extend(
+            csv::load_polars(&dir.join(format!("naca0015_Re{}.csv", re as u64)), Some(re)).unwrap(),
+        );
     }
     let table = AirfoilTable::new("naca0015", polars, true).unwrap();
     let mut model = prototype_model(ModelOptions::default());
@@ -216,7 +288,14 @@ fn regress_30ft_with_sandia_naca0015_tables() {
     let om0 = rpm_to_rad_s(380.0);
     let mut spec = SimulationSpec::for_rotor_speed(40.0, om0);
     spec.settle_revs = 10;
-    let s = simulate(&model, &man, &InitialConditions::uniform(3, om0, 0.06), &spec, &mut NullRecorder).unwrap();
+    let s = simulate(
+        &model,
+        &man,
+        &InitialConditions::uniform(3, om0, 0.06),
+        &spec,
+        &mut NullRecorder,
+    )
+    .unwrap();
     let rpm = rad_s_to_rpm(s.final_state[idx::OMEGA]);
     eprintln!("30 ft rotor with Sandia NACA 0015: {rpm:.2} rpm");
     assert!((rpm - 403.70).abs() < 0.1, "{rpm}");
@@ -235,12 +314,26 @@ fn reference_implementation_section_12_6ft_deceleration() {
         autorotor_core::atmosphere::Atmosphere::sea_level(),
         ModelOptions::default(),
     );
-    let man = Maneuver::steady(deg_to_rad(17.5), 32.0 * autorotor_core::units::M_PER_FT, p.collective_rad);
+    let man = Maneuver::steady(
+        deg_to_rad(17.5),
+        32.0 * autorotor_core::units::M_PER_FT,
+        p.collective_rad,
+    );
     let mut spec = SimulationSpec::for_rotor_speed(9.0, 76.0);
     spec.settle_revs = 10;
-    let s = simulate(&model, &man, &InitialConditions::uniform(4, 76.0, 0.05), &spec, &mut NullRecorder).unwrap();
+    let s = simulate(
+        &model,
+        &man,
+        &InitialConditions::uniform(4, 76.0, 0.05),
+        &spec,
+        &mut NullRecorder,
+    )
+    .unwrap();
     let end = s.final_state[idx::OMEGA];
     eprintln!("6 ft rotor: 76 → {end:.2} rad/s in 9 s");
     assert!((end - 61.0).abs() < 0.6, "{end}");
-    assert!(s.rotor_speed_max.value <= 76.0 + 1e-9, "decelerates throughout");
+    assert!(
+        s.rotor_speed_max.value <= 76.0 + 1e-9,
+        "decelerates throughout"
+    );
 }

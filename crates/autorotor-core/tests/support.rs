@@ -32,7 +32,14 @@ pub struct OracleRotor {
 
 impl OracleRotor {
     pub fn textbook(gamma: f64) -> Self {
-        OracleRotor { gamma, xi: 0.0, xc: 0.0, tip_loss: 1.0, nu2: 1.0, blades: 3 }
+        OracleRotor {
+            gamma,
+            xi: 0.0,
+            xc: 0.0,
+            tip_loss: 1.0,
+            nu2: 1.0,
+            blades: 3,
+        }
     }
 
     /// A dimensional rotor with these groups: R = 5 m, c = 0.3 m, ρ = 1.225.
@@ -43,7 +50,11 @@ impl OracleRotor {
         let kappa = self.nu2 - 1.0;
         let l_b = RADIUS - e;
         // S_β from κ = eS_β/I_h when e > 0; a uniform blade otherwise.
-        let s_beta = if e > 0.0 { kappa * i_h / e } else { 1.5 * i_h / l_b };
+        let s_beta = if e > 0.0 {
+            kappa * i_h / e
+        } else {
+            1.5 * i_h / l_b
+        };
         let mut r = Rotor {
             blades: self.blades,
             radius_m: RADIUS,
@@ -70,12 +81,26 @@ impl OracleRotor {
         let options = ModelOptions {
             flap_equation: FlapEquation::Simple,
             rotor_speed_equation: RotorSpeedEquation::Fixed,
-            inflow: InflowModel::Prescribed { induced_velocity_m_s: -lambda * OMEGA * RADIUS },
+            inflow: InflowModel::Prescribed {
+                induced_velocity_m_s: -lambda * OMEGA * RADIUS,
+            },
             kinematics: Kinematics::SmallAngle,
             gravity_m_s2: 0.0,
         };
-        let aero = AeroModel::Linear { lift_slope_per_rad: LIFT_SLOPE, cd0, reverse_flow_fix };
-        RotorModel::new(self.rotor(), aero, Atmosphere { density_kg_m3: RHO, kinematic_viscosity_m2_s: 1.5e-5 }, options)
+        let aero = AeroModel::Linear {
+            lift_slope_per_rad: LIFT_SLOPE,
+            cd0,
+            reverse_flow_fix,
+        };
+        RotorModel::new(
+            self.rotor(),
+            aero,
+            Atmosphere {
+                density_kg_m3: RHO,
+                kinematic_viscosity_m2_s: 1.5e-5,
+            },
+            options,
+        )
     }
 }
 
@@ -123,13 +148,21 @@ pub fn periodic_harmonics(
         t += h;
     }
     let _ = PI;
-    (flap_harmonics(&samples), x_hist.into_iter().flatten().collect())
+    (
+        flap_harmonics(&samples),
+        x_hist.into_iter().flatten().collect(),
+    )
 }
 
 /// The 30 ft prototype with the §12 parametric section, sea level.
 pub fn prototype_model(options: ModelOptions) -> RotorModel {
     let p = presets::find("prototype-30ft").expect("preset");
-    RotorModel::new(p.rotor, AeroModel::Section(Section::Parametric(p.section)), Atmosphere::sea_level(), options)
+    RotorModel::new(
+        p.rotor,
+        AeroModel::Section(Section::Parametric(p.section)),
+        Atmosphere::sea_level(),
+        options,
+    )
 }
 
 /// Relative difference.
@@ -140,11 +173,15 @@ pub fn rel(a: f64, b: f64) -> f64 {
 /// `../shared/data/airfoils/sandia-sand80-2114` relative to the repository,
 /// or None (with a message) when the shared folder is absent.
 pub fn sandia_dir() -> Option<std::path::PathBuf> {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/airfoils/sandia-sand80-2114");
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/data/airfoils/sandia-sand80-2114");
     if dir.is_dir() {
         Some(dir)
     } else {
-        eprintln!("skipped: {} not found (../shared is beside the repository in CI)", dir.display());
+        eprintln!(
+            "skipped: {} not found (../shared is beside the repository in CI)",
+            dir.display()
+        );
         None
     }
 }

@@ -64,7 +64,14 @@ impl AngleOfAttack {
     /// From the angle alone (pitch α, inflow angle 0).
     pub fn new(rad: f64) -> Self {
         let (sin_pitch, cos_pitch) = rad.sin_cos();
-        AngleOfAttack { rad, sin_pitch, cos_pitch, u_t: 1.0, u_p: 0.0, u: 1.0 }
+        AngleOfAttack {
+            rad,
+            sin_pitch,
+            cos_pitch,
+            u_t: 1.0,
+            u_p: 0.0,
+            u: 1.0,
+        }
     }
 
     /// (sin α, cos α) by angle addition, sin φ = U_P/U, cos φ = U_T/U.
@@ -72,7 +79,10 @@ impl AngleOfAttack {
     pub fn sin_cos(&self) -> (f64, f64) {
         let inv_u = 1.0 / self.u;
         let (s, c) = (self.u_p * inv_u, self.u_t * inv_u);
-        (self.sin_pitch * c + self.cos_pitch * s, self.cos_pitch * c - self.sin_pitch * s)
+        (
+            self.sin_pitch * c + self.cos_pitch * s,
+            self.cos_pitch * c - self.sin_pitch * s,
+        )
     }
 }
 
