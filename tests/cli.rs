@@ -649,3 +649,23 @@ fn dry_run_prints_the_resolved_config_and_warns_about_long_runs() {
     assert_eq!(resolved["rotor"]["blades"].as_integer(), Some(3));
     assert!(!tmp.path().join("out").exists());
 }
+
+/// docs/config.md carries the key reference of `autorotor simulate --help`
+/// verbatim; regenerate its fenced block from the binary when keys change.
+#[test]
+fn config_reference_doc_matches_help() {
+    let help = stdout(&autorotor(&["simulate", "--help"]));
+    let keys = &help[help
+        .find("Configuration keys")
+        .expect("key reference in --help")..];
+    let doc = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/config.md"))
+        .expect("docs/config.md");
+    let start = doc.find("```text\n").expect("fenced block") + "```text\n".len();
+    let end = doc[start..].find("```").expect("closing fence") + start;
+    assert_eq!(
+        doc[start..end].trim_end(),
+        keys.trim_end(),
+        "docs/config.md is stale: regenerate its block with \
+         `autorotor simulate --help | sed -n '/^Configuration keys/,$p'`"
+    );
+}
