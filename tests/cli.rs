@@ -662,9 +662,11 @@ fn config_reference_doc_matches_help() {
         .expect("docs/config.md");
     let start = doc.find("```text\n").expect("fenced block") + "```text\n".len();
     let end = doc[start..].find("```").expect("closing fence") + start;
+    // clap wraps help to the terminal's width: compare the words.
+    let words = |t: &str| t.split_whitespace().collect::<Vec<_>>().join(" ");
     assert_eq!(
-        doc[start..end].trim_end(),
-        keys.trim_end(),
+        words(&doc[start..end]),
+        words(keys),
         "docs/config.md is stale: regenerate its block with \
          `autorotor simulate --help | sed -n '/^Configuration keys/,$p'`"
     );
