@@ -67,8 +67,8 @@ pub fn run(setup: RunSetup, resolved: &Resolved, out_dir: &Path) -> Result<Outco
     let azimuth_path = out_dir.join(AZIMUTH_CSV);
 
     let degrees = DegreeInputs {
-        shaft_angle_deg: resolved.maneuver.shaft_angle_deg.to_schedule(),
-        collective_deg: resolved.maneuver.collective_deg.to_schedule(),
+        shaft_angle_deg: resolved.maneuver.shaft_angle_deg.clone(),
+        collective_deg: resolved.maneuver.collective_deg.clone(),
     };
     let mut recorder = CsvRecorder::create(
         setup.model.clone(),

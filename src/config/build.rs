@@ -157,10 +157,10 @@ pub fn build(res: &Resolved, src: &ConfigSource) -> Result<RunSetup, ConfigError
 
     let mv = &res.maneuver;
     let maneuver = Maneuver {
-        shaft_angle_rad: mv.shaft_angle_deg.to_schedule().scaled(RAD_PER_DEG),
-        airspeed_m_s: mv.airspeed_m_s.to_schedule(),
-        collective_rad: mv.collective_deg.to_schedule().scaled(RAD_PER_DEG),
-        external_torque_nm: mv.external_torque_nm.to_schedule(),
+        shaft_angle_rad: mv.shaft_angle_deg.clone().scaled(RAD_PER_DEG),
+        airspeed_m_s: mv.airspeed_m_s.clone(),
+        collective_rad: mv.collective_deg.clone().scaled(RAD_PER_DEG),
+        external_torque_nm: mv.external_torque_nm.clone(),
     };
 
     let i = &res.initial;

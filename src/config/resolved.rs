@@ -8,11 +8,9 @@
 
 use std::path::PathBuf;
 
-use autorotor_core::schedule::{Interpolation as CoreInterpolation, Schedule};
+use autorotor_core::schedule::{Interpolation, Schedule};
 
-use super::raw::{
-    FlapEquation, Inflow, Interpolation, Kinematics, PerBlade, Rotation, RotorSpeedEquation,
-};
+use super::raw::{FlapEquation, Inflow, Kinematics, PerBlade, Rotation, RotorSpeedEquation};
 use crate::format::{toml_float, toml_string};
 
 /// A fully resolved configuration (user units).
@@ -156,66 +154,10 @@ pub struct InitialCfg {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ManeuverCfg {
     pub duration_s: f64,
-    pub shaft_angle_deg: ScheduleCfg,
-    pub airspeed_m_s: ScheduleCfg,
-    pub collective_deg: ScheduleCfg,
-    pub external_torque_nm: ScheduleCfg,
-}
-
-/// A schedule in user units.
-#[derive(Clone, Debug, PartialEq)]
-pub enum ScheduleCfg {
-    Constant(f64),
-    Table {
-        t_s: Vec<f64>,
-        values: Vec<f64>,
-        interpolation: Interpolation,
-    },
-    Dip {
-        base: f64,
-        depth: f64,
-        start_s: f64,
-        down_s: f64,
-        hold_s: f64,
-        up_s: f64,
-    },
-}
-
-impl ScheduleCfg {
-    /// The core schedule, values still in user units (scale with
-    /// [`Schedule::scaled`]).
-    pub fn to_schedule(&self) -> Schedule {
-        match self {
-            ScheduleCfg::Constant(v) => Schedule::Constant(*v),
-            ScheduleCfg::Table {
-                t_s,
-                values,
-                interpolation,
-            } => Schedule::Table {
-                t_s: t_s.clone(),
-                values: values.clone(),
-                interpolation: match interpolation {
-                    Interpolation::Linear => CoreInterpolation::Linear,
-                    Interpolation::Smooth => CoreInterpolation::Smooth,
-                },
-            },
-            ScheduleCfg::Dip {
-                base,
-                depth,
-                start_s,
-                down_s,
-                hold_s,
-                up_s,
-            } => Schedule::Dip {
-                base: *base,
-                depth: *depth,
-                start_s: *start_s,
-                down_s: *down_s,
-                hold_s: *hold_s,
-                up_s: *up_s,
-            },
-        }
-    }
+    pub shaft_angle_deg: Schedule,
+    pub airspeed_m_s: Schedule,
+    pub collective_deg: Schedule,
+    pub external_torque_nm: Schedule,
 }
 
 /// TOML text of the enums (as the user writes them).
@@ -325,10 +267,10 @@ fn per_blade(v: &PerBlade) -> String {
     }
 }
 
-fn schedule(s: &ScheduleCfg) -> String {
+fn schedule(s: &Schedule) -> String {
     match s {
-        ScheduleCfg::Constant(v) => toml_float(*v),
-        ScheduleCfg::Table {
+        Schedule::Constant(v) => toml_float(*v),
+        Schedule::Table {
             t_s,
             values,
             interpolation,
@@ -338,7 +280,7 @@ fn schedule(s: &ScheduleCfg) -> String {
             float_array(values),
             toml_string(interpolation.toml_name())
         ),
-        ScheduleCfg::Dip {
+        Schedule::Dip {
             base,
             depth,
             start_s,

@@ -1,10 +1,10 @@
 //! `[maneuver]`: duration and the four input schedules.
 
-use autorotor_core::schedule::ScheduleError;
+use autorotor_core::schedule::{Interpolation as CoreInterpolation, Schedule, ScheduleError};
 use autorotor_core::units::{deg_to_rad, rad_to_deg};
 
 use crate::config::raw::{Interpolation, RawSchedule, RawShape};
-use crate::config::resolved::{ManeuverCfg, ScheduleCfg};
+use crate::config::resolved::ManeuverCfg;
 use crate::error::ConfigError;
 use crate::format::user_units;
 
@@ -47,7 +47,7 @@ impl Resolver<'_> {
                 self.schedule("maneuver.collective_deg", s, &angle_ok, "> −90° and < 90°")?
             }
             (None, Some(p)) => {
-                ScheduleCfg::Constant(user_units(p.collective_rad, rad_to_deg, deg_to_rad))
+                Schedule::Constant(user_units(p.collective_rad, rad_to_deg, deg_to_rad))
             }
             (None, None) => {
                 return Err(self.missing(
@@ -63,7 +63,7 @@ impl Resolver<'_> {
                 &|v| v.abs() <= 1e9,
                 "finite with |Q_ext| ≤ 1e9 N·m",
             )?,
-            None => ScheduleCfg::Constant(0.0),
+            None => Schedule::Constant(0.0),
         };
         Ok(ManeuverCfg {
             duration_s,
@@ -82,24 +82,24 @@ impl Resolver<'_> {
         raw: &RawSchedule,
         ok: &dyn Fn(f64) -> bool,
         range: &str,
-    ) -> Res<ScheduleCfg> {
+    ) -> Res<Schedule> {
         let cfg = match raw {
             RawSchedule::Constant(v) => {
                 self.check(path, *v, ok(*v), range)?;
-                return Ok(ScheduleCfg::Constant(*v));
+                return Ok(Schedule::Constant(*v));
             }
             RawSchedule::Shaped(shape) => self.shape(path, shape)?,
         };
-        if let Err(e) = cfg.to_schedule().validate() {
+        if let Err(e) = cfg.validate() {
             return Err(self.schedule_error(path, &cfg, &e));
         }
         match &cfg {
-            ScheduleCfg::Table { values, .. } => {
+            Schedule::Table { values, .. } => {
                 for (i, v) in values.iter().enumerate() {
                     self.check(&format!("{path}.values[{i}]"), *v, ok(*v), range)?;
                 }
             }
-            ScheduleCfg::Dip { base, depth, .. } => {
+            Schedule::Dip { base, depth, .. } => {
                 self.check(&format!("{path}.dip.base"), *base, ok(*base), range)?;
                 let bottom = base - depth;
                 if !(ok(bottom) && bottom.is_finite()) {
@@ -115,12 +115,12 @@ impl Resolver<'_> {
                     ));
                 }
             }
-            ScheduleCfg::Constant(_) => {}
+            Schedule::Constant(_) => {}
         }
         Ok(cfg)
     }
 
-    fn shape(&self, path: &str, s: &RawShape) -> Res<ScheduleCfg> {
+    fn shape(&self, path: &str, s: &RawShape) -> Res<Schedule> {
         if let Some(dip) = &s.dip {
             for (key, given) in [
                 ("t_s", s.t_s.is_some()),
@@ -141,7 +141,7 @@ impl Resolver<'_> {
             let need = |key: &str, v: Option<f64>| {
                 v.ok_or_else(|| self.missing(&format!("{path}.dip.{key}"), "required in a dip"))
             };
-            return Ok(ScheduleCfg::Dip {
+            return Ok(Schedule::Dip {
                 base: need("base", dip.base)?,
                 depth: need("depth", dip.depth)?,
                 start_s: dip.start_s.unwrap_or(0.0),
@@ -159,14 +159,17 @@ impl Resolver<'_> {
             .values
             .clone()
             .ok_or_else(|| self.missing(&format!("{path}.values"), why))?;
-        Ok(ScheduleCfg::Table {
+        Ok(Schedule::Table {
             t_s,
             values,
-            interpolation: s.interpolation.unwrap_or(Interpolation::Linear),
+            interpolation: match s.interpolation.unwrap_or(Interpolation::Linear) {
+                Interpolation::Linear => CoreInterpolation::Linear,
+                Interpolation::Smooth => CoreInterpolation::Smooth,
+            },
         })
     }
 
-    fn schedule_error(&self, path: &str, cfg: &ScheduleCfg, e: &ScheduleError) -> ConfigError {
+    fn schedule_error(&self, path: &str, cfg: &Schedule, e: &ScheduleError) -> ConfigError {
         let first_bad = |xs: &[f64], name: &str| {
             xs.iter()
                 .position(|v| !v.is_finite())
@@ -176,14 +179,14 @@ impl Resolver<'_> {
             (ScheduleError::Empty, _) => format!("{path}.t_s"),
             (ScheduleError::LengthMismatch(..), _) => format!("{path}.values"),
             (ScheduleError::NotIncreasing { index, .. }, _) => format!("{path}.t_s[{index}]"),
-            (ScheduleError::NotFinite, ScheduleCfg::Table { t_s, values, .. }) => {
+            (ScheduleError::NotFinite, Schedule::Table { t_s, values, .. }) => {
                 first_bad(t_s, "t_s")
                     .or_else(|| first_bad(values, "values"))
                     .unwrap_or_else(|| path.to_string())
             }
             (
                 ScheduleError::NotFinite | ScheduleError::BadDuration,
-                ScheduleCfg::Dip {
+                Schedule::Dip {
                     base,
                     depth,
                     start_s,
