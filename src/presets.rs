@@ -30,7 +30,8 @@ fn describe(p: &Preset) -> String {
          {pad}I_h = {ih} kg·m², I_p = {ip} kg·m², W·d_CM = {wd} N·m, {stops}\n\
          {pad}Lock number {lock} at sea level (a = {a}/rad)\n\
          {pad}section: {note}\n\
-         {pad}paper's operating point: {op}; collective {theta}°\n",
+         {pad}paper's operating point: {op}; collective {theta}°\n\
+         {notes}",
         name = p.name,
         title = p.title,
         pad = "    ",
@@ -47,6 +48,11 @@ fn describe(p: &Preset) -> String {
         a = sig(p.section.lift_slope_per_rad, 3),
         stops = stops,
         note = p.section_note,
+        notes = p
+            .data_notes
+            .iter()
+            .map(|n| format!("    data: {n}\n"))
+            .collect::<String>(),
         op = p.operating_point,
         theta = crate::format::csv_num(user_units(
             p.collective_rad,

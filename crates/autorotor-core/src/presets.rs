@@ -27,6 +27,8 @@ pub struct Preset {
     pub rotor: Rotor,
     pub section: ParametricAirfoil,
     pub section_note: &'static str,
+    /// Flags on the paper's data and how they were resolved (equations.md §11).
+    pub data_notes: &'static [&'static str],
     /// The paper's collective for this rotor, rad.
     pub collective_rad: f64,
     /// Operating point in the paper, in words.
@@ -102,6 +104,11 @@ pub fn all() -> Vec<Preset> {
             },
             section_note:
                 "NACA 0012 at Re 1-3e5: parametric placeholder with the paper's cd0,min = 0.016",
+            data_notes: &[
+                "Table 2 gives the flap inertia as 0.00588 \"slug-ft\": read as slug·ft² (dimensions, Lock number)",
+                "polar inertia not given: blades' own b·J(0) plus 10 % for the hub (the 6 ft rotor's share)",
+                "stated Lock number 2.1 needs a = 6.1/rad at sea level; with a = 5.73 it is 1.97",
+            ],
             collective_rad: deg_to_rad(0.0),
             operating_point:
                 "V = 60 ft/s (18.3 m/s), theta0 = 0-2 deg, shaft angle 6.8-24 deg, up to 2500 rpm",
@@ -126,6 +133,7 @@ pub fn all() -> Vec<Preset> {
             ..ParametricAirfoil::default()
         },
         section_note: "Goettingen 429 (mod.): symmetric placeholder, the equations.md §12 polar with cd0 = 0.012",
+        data_notes: &["I_h is 8.5 % below the uniform-blade value from W·d_CM (root fittings or estimates); used as tabulated"],
         collective_rad: deg_to_rad(3.0),
         operating_point: "V = 32 ft/s (9.75 m/s), shaft angle 17.5 deg, theta0 = 3 deg, from 76 rad/s",
     };
@@ -145,6 +153,10 @@ pub fn all() -> Vec<Preset> {
         ),
         section: ParametricAirfoil::default(),
         section_note: "NACA 0015-like parametric section of equations.md §12 (cd = 0.0087 - 0.0216|a| + 0.4a^2)",
+        data_notes: &[
+            "self-consistent: uniform blade, Lock number, solidity, I_p = blades + 4 % hub",
+            "C_T = 0.005 at 380 rpm means T ≈ 13.3 kN, above Table 1's gross weights: a rotor-alone condition",
+        ],
         collective_rad: deg_to_rad(6.0),
         operating_point: "380 rpm, mu = 0.2, CT = 0.005, shaft angle 4 deg (V = 36.5 m/s)",
     };
