@@ -382,12 +382,24 @@ impl<'a> RotorSystem<'a> {
         }
     }
 
-    /// Rotor acceleration from (R-full) or (R-simple).
+    /// Rotor acceleration from (R-full) or (R-simple); 0 when Ω is held.
     #[inline]
     fn rotor_acceleration(&self, u: &Inputs, x: &[f64], aero_torque_nm: f64) -> f64 {
-        if self.hold_rotor_speed {
+        if self.hold_rotor_speed || self.model.options.rotor_speed_equation == RotorSpeedEquation::Fixed {
             return 0.0;
         }
+        let (torque, inertia) = self.rotor_torque_balance(u, x, aero_torque_nm);
+        torque / inertia
+    }
+
+    /// Both sides of the rotor-speed equation: (net torque N·m, effective
+    /// inertia kg·m²) with net torque = inertia · Ω̇ — the aerodynamic torque,
+    /// Q_ext, and the inertial (Coriolis, shaft-motion) and gravity terms of
+    /// (R-full), or of (R-simple) when chosen. With Ω held fixed (or the
+    /// `Fixed` option) this is the torque that *would* accelerate the rotor,
+    /// by (R-full).
+    #[inline]
+    pub fn rotor_torque_balance(&self, u: &Inputs, x: &[f64], aero_torque_nm: f64) -> (f64, f64) {
         let r = &self.model.rotor;
         let b = r.blades;
         let omega = x[idx::OMEGA];
@@ -396,41 +408,35 @@ impl<'a> RotorSystem<'a> {
         let e = r.hinge_offset_m;
         let es = e * s;
         let (q, qd) = (u.shaft_rate_rad_s, u.shaft_accel_rad_s2);
-        match self.model.options.rotor_speed_equation {
-            RotorSpeedEquation::Fixed => 0.0,
-            RotorSpeedEquation::Simple => {
-                let mut coriolis = 0.0;
-                for n in 0..b {
-                    coriolis += x[idx::BETA0 + n] * x[idx::BETA0 + b + n];
-                }
-                (aero_torque_nm + 2.0 * omega * (ih + es) * coriolis + u.external_torque_nm)
-                    / r.polar_inertia_kg_m2
+        if self.model.options.rotor_speed_equation == RotorSpeedEquation::Simple {
+            let mut coriolis = 0.0;
+            for n in 0..b {
+                coriolis += x[idx::BETA0 + n] * x[idx::BETA0 + b + n];
             }
-            RotorSpeedEquation::Full => {
-                let g = self.model.options.gravity_m_s2;
-                let (sa, ca) = u.shaft_angle_rad.sin_cos();
-                let along_disk = g * sa + u.airspeed_rate_m_s2 * ca;
-                let j0 = r.blade_polar_inertia_kg_m2(0.0);
-                let mb_e = r.blade_mass_kg * e;
-                let mut inertia = r.polar_inertia_kg_m2;
-                let mut rhs = aero_torque_nm + u.external_torque_nm;
-                for n in 0..b {
-                    let beta = x[idx::BETA0 + n];
-                    let beta_dot = x[idx::BETA0 + b + n];
-                    let (sp, cp) = self.blade_azimuth_rad(x[idx::PSI], n).sin_cos();
-                    let (sb, cb) = beta.sin_cos();
-                    let j = r.blade_mass_kg * e * e + 2.0 * es * cb + ih * cb * cb;
-                    inertia -= j0 - j;
-                    let k = ih * cb + es;
-                    rhs += 2.0 * beta_dot * k * (omega * sb + q * sp * cb);
-                    rhs -= q * q * j * sp * cp;
-                    rhs +=
-                        qd * sp * (ih * sb * cb + es * sb + r.pivot_distance_m * (s * cb + mb_e));
-                    rhs -= along_disk * sp * (mb_e + s * cb);
-                }
-                rhs / inertia
-            }
+            let torque = aero_torque_nm + 2.0 * omega * (ih + es) * coriolis + u.external_torque_nm;
+            return (torque, r.polar_inertia_kg_m2);
         }
+        let g = self.model.options.gravity_m_s2;
+        let (sa, ca) = u.shaft_angle_rad.sin_cos();
+        let along_disk = g * sa + u.airspeed_rate_m_s2 * ca;
+        let j0 = r.blade_polar_inertia_kg_m2(0.0);
+        let mb_e = r.blade_mass_kg * e;
+        let mut inertia = r.polar_inertia_kg_m2;
+        let mut torque = aero_torque_nm + u.external_torque_nm;
+        for n in 0..b {
+            let beta = x[idx::BETA0 + n];
+            let beta_dot = x[idx::BETA0 + b + n];
+            let (sp, cp) = self.blade_azimuth_rad(x[idx::PSI], n).sin_cos();
+            let (sb, cb) = beta.sin_cos();
+            let j = r.blade_mass_kg * e * e + 2.0 * es * cb + ih * cb * cb;
+            inertia -= j0 - j;
+            let k = ih * cb + es;
+            torque += 2.0 * beta_dot * k * (omega * sb + q * sp * cb);
+            torque -= q * q * j * sp * cp;
+            torque += qd * sp * (ih * sb * cb + es * sb + r.pivot_distance_m * (s * cb + mb_e));
+            torque -= along_disk * sp * (mb_e + s * cb);
+        }
+        (torque, inertia)
     }
 }
 
