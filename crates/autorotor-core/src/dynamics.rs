@@ -385,7 +385,9 @@ impl<'a> RotorSystem<'a> {
     /// Rotor acceleration from (R-full) or (R-simple); 0 when Ω is held.
     #[inline]
     fn rotor_acceleration(&self, u: &Inputs, x: &[f64], aero_torque_nm: f64) -> f64 {
-        if self.hold_rotor_speed || self.model.options.rotor_speed_equation == RotorSpeedEquation::Fixed {
+        if self.hold_rotor_speed
+            || self.model.options.rotor_speed_equation == RotorSpeedEquation::Fixed
+        {
             return 0.0;
         }
         let (torque, inertia) = self.rotor_torque_balance(u, x, aero_torque_nm);

@@ -19,12 +19,15 @@
 //! - [`fastmath`]: a fast atan2 for the hot loop.
 //! - [`integrate`]: RK4; [`roots`]: Brent; [`schedule`]: manoeuvre inputs.
 //! - [`simulate`]: the time-domain driver; [`harmonics`]: flap harmonics.
+//! - [`trim`]: periodic trim at fixed Ω (shooting); [`equilibria`]: torque
+//!   curves, equilibria and their stability, hump speed, autorotation trim.
 //! - [`oracle`]: closed-form reference results (§10) for tests and users.
 
 pub mod aero;
 pub mod airfoil;
 pub mod atmosphere;
 pub mod dynamics;
+pub mod equilibria;
 pub mod fastmath;
 pub mod harmonics;
 pub mod inflow;
@@ -36,4 +39,5 @@ pub mod roots;
 pub mod rotor;
 pub mod schedule;
 pub mod simulate;
+pub mod trim;
 pub mod units;

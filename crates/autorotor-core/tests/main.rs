@@ -2,6 +2,7 @@
 
 mod support;
 
+mod equilibria;
 mod lagrangian;
 mod oracles;
 mod properties;

@@ -1,0 +1,512 @@
+//! Periodic trim at a fixed rotor speed (equations.md §8, §10.3).
+//!
+//! With steady inputs (V, α_s, θ0, Q_ext at t = 0) and Ω held, the flapping of
+//! evenly spaced identical blades settles to a **phase-locked periodic
+//! solution**: blade n at azimuth ψ + 2π/b repeats blade n+1 at ψ. So the
+//! periodic state is the fixed point of the map over **1/b revolution** with
+//! the blades relabelled,
+//! $$z = (\beta_n, \dot\beta_n, v_i)\big|_{\psi=0}:\quad
+//!   \beta_n(2\pi/b) = \beta_{n+1}(0),\ \dot\beta_n(2\pi/b) = \dot\beta_{n+1}(0),\ v_i(2\pi/b) = v_i(0),$$
+//! integrated with the simulator's own RK4 and right-hand side (so a trim is a
+//! periodic orbit of exactly the discrete system a simulation runs). The fixed
+//! point is found by Newton's method with a finite-difference Jacobian (the
+//! shooting/monodromy method), reused while it keeps converging.
+//!
+//! Inflow: Pitt–Peters carries $v_i$ as a periodic state; quasi-static solves
+//! Glauert with the 1/b-revolution mean thrust (a residual of the same Newton
+//! system); prescribed keeps it fixed.
+//!
+//! From the periodic state one revolution is recorded for the outputs:
+//! revolution-averaged loads and coefficients, flap harmonics of blade 1
+//! (the paper's Eq. 1), and β at ψ = 0° and 180°.
+
+use crate::dynamics::{idx, Maneuver, RotorModel, RotorSystem};
+use crate::harmonics::{flap_harmonics, FlapHarmonics};
+use crate::inflow::InflowModel;
+use crate::integrate::Rk4;
+use crate::simulate::initial_state;
+use crate::simulate::InitialConditions;
+use std::f64::consts::PI;
+
+/// Options of the periodic trim.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrimOptions {
+    /// Azimuth step, rad (as the simulation's Δψ; default 1°).
+    pub step_rad: f64,
+    /// Convergence: largest periodicity residual, in rad (flap angle, flap
+    /// rate/Ω, induced velocity/ΩR).
+    pub tolerance: f64,
+    pub max_iterations: usize,
+    /// Revolutions of plain time-marching before Newton (a robust start).
+    pub warmup_revs: usize,
+    /// Revolutions of time-marching allowed when Newton steps fail.
+    pub max_march_revs: usize,
+}
+
+impl Default for TrimOptions {
+    fn default() -> Self {
+        TrimOptions {
+            step_rad: PI / 180.0,
+            tolerance: 1e-11,
+            max_iterations: 40,
+            warmup_revs: 2,
+            max_march_revs: 200,
+        }
+    }
+}
+
+/// Why a trim failed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum TrimError {
+    #[error("periodic trim at {omega_rad_s} rad/s not converged after {iterations} iterations: periodicity residual {residual:e} rad (tolerance {tolerance:e})")]
+    NotConverged {
+        omega_rad_s: f64,
+        iterations: usize,
+        residual: f64,
+        tolerance: f64,
+    },
+    #[error("periodic trim needs a rotor speed > 0 (got {0} rad/s)")]
+    BadRotorSpeed(f64),
+    #[error("the state became non-finite while trimming at {omega_rad_s} rad/s")]
+    NonFinite { omega_rad_s: f64 },
+    #[error("{0}")]
+    Initial(String),
+}
+
+/// Revolution averages at the periodic state (shaft axes; wind axes for lift and drag).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RevolutionAverages {
+    pub thrust_n: f64,
+    pub h_force_n: f64,
+    pub side_force_n: f64,
+    /// Aerodynamic torque ΣQ_n, N·m (positive accelerating).
+    pub aero_torque_nm: f64,
+    /// Net torque of the rotor-speed equation (aerodynamic + Q_ext + inertial
+    /// and gravity terms), N·m: > 0 means the released rotor speeds up.
+    pub net_torque_nm: f64,
+    pub profile_power_w: f64,
+    /// Rotor lift T cosα_s − H sinα_s, N.
+    pub lift_n: f64,
+    /// Rotor drag T sinα_s + H cosα_s, N.
+    pub drag_n: f64,
+    pub induced_velocity_m_s: f64,
+    pub c_t: f64,
+    pub c_h: f64,
+    /// Torque coefficient (required), −ΣQ/(ρA(ΩR)²R).
+    pub c_q: f64,
+    pub mu: f64,
+    pub lambda: f64,
+}
+
+impl RevolutionAverages {
+    /// Lift-to-drag ratio, if the drag is not zero.
+    pub fn lift_to_drag(&self) -> Option<f64> {
+        (self.drag_n != 0.0).then(|| self.lift_n / self.drag_n)
+    }
+}
+
+/// A periodic trim at fixed Ω.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PeriodicTrim {
+    pub omega_rad_s: f64,
+    /// Full state vector at ψ = 0 (blade 1 downwind), periodic.
+    pub state: Vec<f64>,
+    pub iterations: usize,
+    /// Final periodicity residual, rad.
+    pub residual: f64,
+    pub averages: RevolutionAverages,
+    /// Harmonics of blade 1 (all blades share them, shifted).
+    pub harmonics: FlapHarmonics,
+    pub flap_at_0_rad: f64,
+    pub flap_at_180_rad: f64,
+    /// Revolution integral of the Glauert residual relative to T/(2ρA):
+    /// ⟨v_iV' − T/(2ρA)⟩ / (⟨T⟩/(2ρA)); 0 for prescribed inflow.
+    pub glauert_residual: f64,
+}
+
+/// Reusable workspace for periodic trims of one model and manoeuvre.
+pub struct Trimmer<'a> {
+    sys: RotorSystem<'a>,
+    options: TrimOptions,
+    rk: Rk4,
+    x: Vec<f64>,
+    /// Steps per 1/b revolution.
+    n_sub: usize,
+}
+
+impl<'a> Trimmer<'a> {
+    /// A trimmer for `maneuver`'s inputs at t = 0 (held constant).
+    pub fn new(model: &'a RotorModel, maneuver: &'a Maneuver, options: TrimOptions) -> Self {
+        let mut sys = RotorSystem::new(model, maneuver);
+        sys.hold_rotor_speed = true;
+        sys.freeze_inputs_at_s = Some(0.0);
+        let b = model.blades();
+        let mut n_sub = ((2.0 * PI / (b as f64 * options.step_rad)).round() as usize).max(2);
+        if (b * n_sub) % 2 == 1 {
+            n_sub += 1; // so that ψ = 180° falls on a step of the recorded revolution
+        }
+        Trimmer {
+            rk: Rk4::new(model.state_len()),
+            x: vec![0.0; model.state_len()],
+            sys,
+            options,
+            n_sub,
+        }
+    }
+
+    fn model(&self) -> &RotorModel {
+        self.sys.model
+    }
+
+    /// Number of unknowns: 2b flap states, plus v_i unless prescribed.
+    fn unknowns(&self) -> usize {
+        let b = self.model().blades();
+        match self.model().options.inflow {
+            InflowModel::Prescribed { .. } => 2 * b,
+            _ => 2 * b + 1,
+        }
+    }
+
+    /// Residual scale factors (to rad) for (flap angle, flap rate, inflow).
+    fn scales(&self, omega: f64) -> (f64, f64) {
+        let r = self.model().rotor.radius_m;
+        (1.0 / omega, 1.0 / (omega * r))
+    }
+
+    /// Integrate 1/b revolution from z at Ω and return the scaled residual.
+    fn segment_residual(
+        &mut self,
+        omega: f64,
+        z: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), TrimError> {
+        let b = self.model().blades();
+        let inflow = self.model().options.inflow;
+        self.load(omega, z);
+        let h = 2.0 * PI / (b as f64 * self.n_sub as f64 * omega);
+        let mut thrust_sum = 0.0;
+        for k in 0..self.n_sub {
+            if inflow == InflowModel::QuasiStatic {
+                thrust_sum += self.sys.total_loads(0.0, &self.x).thrust_n;
+            }
+            self.rk.step(&self.sys, k as f64 * h, h, &mut self.x);
+        }
+        if self.x.iter().any(|v| !v.is_finite()) {
+            return Err(TrimError::NonFinite { omega_rad_s: omega });
+        }
+        let (rate_scale, inflow_scale) = self.scales(omega);
+        for n in 0..b {
+            let next = (n + 1) % b;
+            out[n] = self.x[idx::BETA0 + n] - z[next];
+            out[b + n] = (self.x[idx::BETA0 + b + n] - z[b + next]) * rate_scale;
+        }
+        match inflow {
+            InflowModel::PittPeters => out[2 * b] = (self.x[idx::INFLOW] - z[2 * b]) * inflow_scale,
+            InflowModel::QuasiStatic => {
+                let u = self.sys.inputs(0.0);
+                let t_mean = thrust_sum / self.n_sub as f64;
+                let g = self
+                    .sys
+                    .disk_flow(&u)
+                    .glauert_residual(z[2 * b], self.sys.thrust_per_2rho_a(t_mean));
+                out[2 * b] = g * inflow_scale * inflow_scale;
+            }
+            InflowModel::Prescribed { .. } => {}
+        }
+        Ok(())
+    }
+
+    /// Set the work state from unknowns z at ψ = 0.
+    fn load(&mut self, omega: f64, z: &[f64]) {
+        let b = self.model().blades();
+        self.x[idx::PSI] = 0.0;
+        self.x[idx::OMEGA] = omega;
+        self.x[idx::BETA0..idx::BETA0 + 2 * b].copy_from_slice(&z[..2 * b]);
+        self.x[idx::INFLOW] = match self.model().options.inflow {
+            InflowModel::Prescribed {
+                induced_velocity_m_s,
+            } => induced_velocity_m_s,
+            _ => z[2 * b],
+        };
+    }
+
+    /// Unknowns from a full state vector.
+    fn unknowns_of(&self, state: &[f64]) -> Vec<f64> {
+        let b = self.model().blades();
+        let mut z = state[idx::BETA0..idx::BETA0 + 2 * b].to_vec();
+        if self.unknowns() > 2 * b {
+            z.push(state[idx::INFLOW]);
+        }
+        z
+    }
+
+    /// Periodic trim at Ω, starting from `guess` (a full state vector, e.g. a
+    /// neighbouring trim's) or from a flat rotor with consistent inflow.
+    pub fn trim(
+        &mut self,
+        omega_rad_s: f64,
+        guess: Option<&[f64]>,
+    ) -> Result<PeriodicTrim, TrimError> {
+        let omega = omega_rad_s;
+        if !(omega.is_finite() && omega > 0.0) {
+            return Err(TrimError::BadRotorSpeed(omega));
+        }
+        let b = self.model().blades();
+        let m = self.unknowns();
+        let mut z = match guess {
+            Some(g) => self.unknowns_of(g),
+            None => {
+                let init = InitialConditions::uniform(b, omega, 0.05);
+                let x0 = initial_state(self.sys.model, self.sys.maneuver, &init)
+                    .map_err(|e| TrimError::Initial(e.to_string()))?;
+                self.unknowns_of(&x0)
+            }
+        };
+        // Warm-up: march whole revolutions (kills the fast transients).
+        if guess.is_none() {
+            self.march(omega, &mut z, self.options.warmup_revs * b)?;
+        }
+
+        let mut r = vec![0.0; m];
+        let mut r_trial = vec![0.0; m];
+        let mut jac: Option<Vec<Vec<f64>>> = None;
+        self.segment_residual(omega, &z, &mut r)?;
+        let mut norm = max_abs(&r);
+        let mut iterations = 0;
+        let mut marched = 0;
+        let tolerance = self.options.tolerance;
+        let not_converged = |iterations, residual| TrimError::NotConverged {
+            omega_rad_s: omega,
+            iterations,
+            residual,
+            tolerance,
+        };
+        while norm > self.options.tolerance {
+            if iterations >= self.options.max_iterations {
+                return Err(not_converged(iterations, norm));
+            }
+            iterations += 1;
+            let (j, fresh) = match jac.take() {
+                Some(j) => (j, false),
+                None => (self.jacobian(omega, &z, &r)?, true),
+            };
+            // Newton step with backtracking: halve it until the residual drops.
+            let mut accepted = None;
+            if let Some(step) = solve(&j, &r) {
+                let mut lambda = 1.0;
+                for _ in 0..8 {
+                    let trial: Vec<f64> = z
+                        .iter()
+                        .zip(&step)
+                        .map(|(zi, si)| zi - lambda * si)
+                        .collect();
+                    if self.segment_residual(omega, &trial, &mut r_trial).is_ok()
+                        && max_abs(&r_trial) < norm
+                    {
+                        accepted = Some(trial);
+                        break;
+                    }
+                    lambda *= 0.5;
+                }
+            }
+            match accepted {
+                Some(trial) => {
+                    let n_new = max_abs(&r_trial);
+                    // Keep the Jacobian while it converges fast (chord method).
+                    if n_new < 0.2 * norm {
+                        jac = Some(j);
+                    }
+                    z = trial;
+                    r.copy_from_slice(&r_trial);
+                    norm = n_new;
+                }
+                // A reused Jacobian went stale: the next iteration makes a fresh one.
+                None if !fresh => {}
+                // Even a fresh Newton step fails (a non-smooth stall break, or a
+                // slow mode making the Jacobian nearly singular): time-march,
+                // which contracts towards the attracting orbit, then retry.
+                None => {
+                    if marched >= self.options.max_march_revs {
+                        return Err(not_converged(iterations, norm));
+                    }
+                    self.march(omega, &mut z, 5 * b)?;
+                    marched += 5;
+                    self.segment_residual(omega, &z, &mut r)?;
+                    norm = max_abs(&r);
+                }
+            }
+        }
+        Ok(self.record_revolution(omega, &z, iterations, norm))
+    }
+
+    /// Time-march `segments` × 1/b revolution from z (relabelling the blades).
+    fn march(&mut self, omega: f64, z: &mut [f64], segments: usize) -> Result<(), TrimError> {
+        let b = self.model().blades();
+        let mut r = vec![0.0; z.len()];
+        for _ in 0..segments {
+            self.segment_residual(omega, z, &mut r)?;
+            for n in 0..b {
+                let next = (n + 1) % b;
+                z[next] = self.x[idx::BETA0 + n];
+                z[b + next] = self.x[idx::BETA0 + b + n];
+            }
+            if self.model().options.inflow == InflowModel::PittPeters {
+                z[2 * b] = self.x[idx::INFLOW];
+            }
+        }
+        Ok(())
+    }
+
+    /// Forward-difference Jacobian of the scaled segment residual.
+    fn jacobian(&mut self, omega: f64, z: &[f64], r0: &[f64]) -> Result<Vec<Vec<f64>>, TrimError> {
+        let m = z.len();
+        let b = self.model().blades();
+        let (rate_scale, inflow_scale) = self.scales(omega);
+        let mut jac = vec![vec![0.0; m]; m];
+        let mut zp = z.to_vec();
+        let mut rp = vec![0.0; m];
+        for col in 0..m {
+            // Perturbations of 1e-7 rad in the scaled variables.
+            let delta = 1e-7
+                * if col < b {
+                    1.0
+                } else if col < 2 * b {
+                    1.0 / rate_scale
+                } else {
+                    1.0 / inflow_scale
+                };
+            zp[col] = z[col] + delta;
+            self.segment_residual(omega, &zp, &mut rp)?;
+            zp[col] = z[col];
+            for row in 0..m {
+                jac[row][col] = (rp[row] - r0[row]) / delta;
+            }
+        }
+        Ok(jac)
+    }
+
+    /// Record one revolution from the periodic state z.
+    fn record_revolution(
+        &mut self,
+        omega: f64,
+        z: &[f64],
+        iterations: usize,
+        residual: f64,
+    ) -> PeriodicTrim {
+        let model = self.sys.model;
+        let b = model.blades();
+        self.load(omega, z);
+        let state = self.x.clone();
+        let n_rev = b * self.n_sub;
+        let h = 2.0 * PI / (n_rev as f64 * omega);
+        let u = self.sys.inputs(0.0);
+        let disk = self.sys.disk_flow(&u);
+        let mut avg = RevolutionAverages::default();
+        let mut samples = Vec::with_capacity(n_rev);
+        let mut flap_at_180 = 0.0;
+        for k in 0..n_rev {
+            let loads = self.sys.total_loads(0.0, &self.x);
+            let (net, _) = self.sys.rotor_torque_balance(&u, &self.x, loads.torque_nm);
+            avg.thrust_n += loads.thrust_n;
+            avg.h_force_n += loads.h_force_n;
+            avg.side_force_n += loads.side_force_n;
+            avg.aero_torque_nm += loads.torque_nm;
+            avg.net_torque_nm += net;
+            avg.profile_power_w += loads.profile_power_w;
+            avg.induced_velocity_m_s += self.x[idx::INFLOW];
+            samples.push((self.x[idx::PSI], self.x[idx::BETA0]));
+            if k == n_rev / 2 {
+                flap_at_180 = self.x[idx::BETA0];
+            }
+            self.rk.step(&self.sys, k as f64 * h, h, &mut self.x);
+        }
+        let v_end = self.x[idx::INFLOW];
+        let n = n_rev as f64;
+        for v in [
+            &mut avg.thrust_n,
+            &mut avg.h_force_n,
+            &mut avg.side_force_n,
+            &mut avg.aero_torque_nm,
+            &mut avg.net_torque_nm,
+            &mut avg.profile_power_w,
+            &mut avg.induced_velocity_m_s,
+        ] {
+            *v /= n;
+        }
+        let (sa, ca) = u.shaft_angle_rad.sin_cos();
+        avg.lift_n = avg.thrust_n * ca - avg.h_force_n * sa;
+        avg.drag_n = avg.thrust_n * sa + avg.h_force_n * ca;
+        let r = model.rotor.radius_m;
+        let tip = omega * r;
+        let q_ref = model.atmosphere.density_kg_m3 * model.rotor.disk_area_m2() * tip * tip;
+        if q_ref > 0.0 {
+            avg.c_t = avg.thrust_n / q_ref;
+            avg.c_h = avg.h_force_n / q_ref;
+            avg.c_q = -avg.aero_torque_nm / (q_ref * r);
+        }
+        avg.mu = u.airspeed_m_s * ca / tip;
+        avg.lambda = (u.airspeed_m_s * sa - avg.induced_velocity_m_s) / tip;
+        let t_scale = self.sys.thrust_per_2rho_a(avg.thrust_n);
+        let glauert_residual = match model.options.inflow {
+            InflowModel::Prescribed { .. } => 0.0,
+            // Exact revolution integral of the residual: RK4 integrates
+            // v̇ = −(3π/4R)·residual, so ∫residual = −(4R/3π)(v_end − v_start).
+            InflowModel::PittPeters => {
+                -(4.0 * r / (3.0 * PI)) * (v_end - state[idx::INFLOW])
+                    / (n * h)
+                    / t_scale.abs().max(f64::MIN_POSITIVE)
+            }
+            InflowModel::QuasiStatic => {
+                disk.glauert_residual(state[idx::INFLOW], t_scale)
+                    / t_scale.abs().max(f64::MIN_POSITIVE)
+            }
+        };
+        PeriodicTrim {
+            omega_rad_s: omega,
+            flap_at_0_rad: state[idx::BETA0],
+            state,
+            iterations,
+            residual,
+            averages: avg,
+            harmonics: flap_harmonics(&samples),
+            flap_at_180_rad: flap_at_180,
+            glauert_residual,
+        }
+    }
+}
+
+fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |m, x| m.max(x.abs()))
+}
+
+/// Solve J·s = r by Gaussian elimination with partial pivoting; None if singular.
+fn solve(j: &[Vec<f64>], r: &[f64]) -> Option<Vec<f64>> {
+    let n = r.len();
+    let mut a: Vec<Vec<f64>> = j
+        .iter()
+        .zip(r)
+        .map(|(row, ri)| row.iter().copied().chain([*ri]).collect())
+        .collect();
+    for c in 0..n {
+        let p = (c..n).max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs()))?;
+        if a[p][c] == 0.0 || !a[p][c].is_finite() {
+            return None;
+        }
+        a.swap(c, p);
+        for row in c + 1..n {
+            let f = a[row][c] / a[c][c];
+            if f != 0.0 {
+                for k in c..=n {
+                    a[row][k] -= f * a[c][k];
+                }
+            }
+        }
+    }
+    let mut x = vec![0.0; n];
+    for row in (0..n).rev() {
+        let s: f64 = (row + 1..n).map(|k| a[row][k] * x[k]).sum();
+        x[row] = (a[row][n] - s) / a[row][row];
+    }
+    x.iter().all(|v| v.is_finite()).then_some(x)
+}
