@@ -494,11 +494,13 @@ fn solve(j: &[Vec<f64>], r: &[f64]) -> Option<Vec<f64>> {
             return None;
         }
         a.swap(c, p);
-        for row in c + 1..n {
-            let f = a[row][c] / a[c][c];
+        let (upper, lower) = a.split_at_mut(c + 1);
+        let pivot = &upper[c];
+        for row in lower.iter_mut() {
+            let f = row[c] / pivot[c];
             if f != 0.0 {
-                for k in c..=n {
-                    a[row][k] -= f * a[c][k];
+                for (rk, pk) in row[c..].iter_mut().zip(&pivot[c..]) {
+                    *rk -= f * pk;
                 }
             }
         }
