@@ -11,6 +11,7 @@
 
 use crate::dynamics::{Maneuver, RotorModel};
 use crate::roots::brent;
+use crate::schedule::Schedule;
 use crate::trim::{PeriodicTrim, TrimError, TrimOptions, Trimmer};
 
 /// One point of a torque curve.
@@ -83,6 +84,22 @@ pub enum EquilibriumError {
         torque_hi_nm: f64,
         detail: String,
     },
+    #[error("no {input} in [{lo}, {hi}] (SI) gives autorotation at {target_omega_rad_s:.4} rad/s: net torque {torque_lo_nm:.4e} N·m at the low end and {torque_hi_nm:.4e} N·m at the high end (same sign)")]
+    NoInputSolution {
+        input: &'static str,
+        target_omega_rad_s: f64,
+        lo: f64,
+        hi: f64,
+        torque_lo_nm: f64,
+        torque_hi_nm: f64,
+    },
+    #[error("with {input} = {value} (SI) the rotor balances at {target_omega_rad_s:.4} rad/s only unstably (d⟨Q⟩/dΩ = {torque_slope_nm_s_rad:.4e} N·m·s/rad ≥ 0: a hump speed, not an autorotation)")]
+    UnstableOnly {
+        input: &'static str,
+        value: f64,
+        target_omega_rad_s: f64,
+        torque_slope_nm_s_rad: f64,
+    },
     #[error(transparent)]
     Trim(#[from] TrimError),
 }
@@ -149,7 +166,8 @@ impl<'a> TorqueAnalysis<'a> {
         result
     }
 
-    fn net_torque(&mut self, omega_rad_s: f64) -> Result<f64, TrimError> {
+    /// ⟨Q⟩ at Ω (one warm-started trim), N·m.
+    pub fn net_torque(&mut self, omega_rad_s: f64) -> Result<f64, TrimError> {
         self.trim(omega_rad_s).map(|t| t.averages.net_torque_nm)
     }
 
@@ -165,7 +183,9 @@ impl<'a> TorqueAnalysis<'a> {
     }
 
     /// All equilibria bracketed by sign changes of a torque curve (sorted by
-    /// Ω), each refined by Brent's method and classified by its slope.
+    /// Ω), each refined by Brent's method and classified. A sign change whose
+    /// refinement meets a speed without a periodic trim is skipped (the
+    /// curve's own points say where trims failed).
     pub fn equilibria(&mut self, curve: &[TorquePoint]) -> Result<Vec<Equilibrium>, TrimError> {
         let mut sorted: Vec<(f64, f64)> = curve
             .iter()
@@ -176,7 +196,9 @@ impl<'a> TorqueAnalysis<'a> {
         for pair in sorted.windows(2) {
             let ((w0, q0), (w1, q1)) = (pair[0], pair[1]);
             if q0 == 0.0 || q0.signum() != q1.signum() {
-                found.push(self.refine(w0, w1)?);
+                if let Ok(e) = self.refine(w0, w1) {
+                    found.push(e);
+                }
             }
         }
         Ok(found)
@@ -327,4 +349,379 @@ pub fn autorotation_trim(
             String::new()
         },
     })
+}
+
+/// Which steady input an inverse trim adjusts (values in SI: rad, m/s, rad).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrimInput {
+    ShaftAngle,
+    Airspeed,
+    Collective,
+}
+
+impl TrimInput {
+    /// The manoeuvre with this input held at `value` (SI).
+    pub fn apply(self, maneuver: &Maneuver, value: f64) -> Maneuver {
+        let mut m = maneuver.clone();
+        let s = Schedule::Constant(value);
+        match self {
+            TrimInput::ShaftAngle => m.shaft_angle_rad = s,
+            TrimInput::Airspeed => m.airspeed_m_s = s,
+            TrimInput::Collective => m.collective_rad = s,
+        }
+        m
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            TrimInput::ShaftAngle => "shaft angle",
+            TrimInput::Airspeed => "airspeed",
+            TrimInput::Collective => "collective",
+        }
+    }
+}
+
+/// The input value found by an inverse trim, and the equilibrium there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InverseTrim {
+    /// SI (rad or m/s).
+    pub value: f64,
+    pub equilibrium: Equilibrium,
+}
+
+/// The value of `input` in [lo, hi] (SI) at which the rotor autorotates
+/// stably at `target_omega_rad_s`: a root of ⟨Q⟩(Ω_target; value) by Brent's
+/// method, each evaluation a periodic trim (warm-started), then checked for
+/// stability (d⟨Q⟩/dΩ < 0 there).
+pub fn solve_input_for_rotor_speed(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    input: TrimInput,
+    target_omega_rad_s: f64,
+    lo: f64,
+    hi: f64,
+    options: EquilibriumOptions,
+) -> Result<InverseTrim, EquilibriumError> {
+    let mut guess: Option<Vec<f64>> = None;
+    let trim_at =
+        |value: f64, omega: f64, guess: &mut Option<Vec<f64>>| -> Result<PeriodicTrim, TrimError> {
+            let m = input.apply(maneuver, value);
+            let mut trimmer = Trimmer::new(model, &m, options.trim);
+            let t = match guess.as_deref() {
+                Some(g) => trimmer
+                    .trim(omega, Some(g))
+                    .or_else(|_| trimmer.trim(omega, None)),
+                None => trimmer.trim(omega, None),
+            }?;
+            *guess = Some(t.state.clone());
+            Ok(t)
+        };
+    let q_lo = trim_at(lo, target_omega_rad_s, &mut guess)?
+        .averages
+        .net_torque_nm;
+    let q_hi = trim_at(hi, target_omega_rad_s, &mut guess)?
+        .averages
+        .net_torque_nm;
+    if q_lo.signum() == q_hi.signum() {
+        return Err(EquilibriumError::NoInputSolution {
+            input: input.name(),
+            target_omega_rad_s,
+            lo,
+            hi,
+            torque_lo_nm: q_lo,
+            torque_hi_nm: q_hi,
+        });
+    }
+    let mut failure = None;
+    let root = brent(
+        |v| match trim_at(v, target_omega_rad_s, &mut guess) {
+            Ok(t) => t.averages.net_torque_nm,
+            Err(e) => {
+                failure = Some(e);
+                f64::NAN
+            }
+        },
+        lo,
+        hi,
+        1e-12 * (lo.abs() + hi.abs()).max(1e-9),
+        200,
+    );
+    if let Some(e) = failure {
+        return Err(e.into());
+    }
+    let value = root.map_or(0.5 * (lo + hi), |r| r.x);
+    let m = input.apply(maneuver, value);
+    let mut analysis = TorqueAnalysis::new(model, &m, options);
+    let trim = analysis.trim(target_omega_rad_s)?;
+    let d = options.slope_step * target_omega_rad_s;
+    let slope = (analysis.net_torque(target_omega_rad_s + d)?
+        - analysis.net_torque(target_omega_rad_s - d)?)
+        / (2.0 * d);
+    if slope >= 0.0 {
+        return Err(EquilibriumError::UnstableOnly {
+            input: input.name(),
+            value,
+            target_omega_rad_s,
+            torque_slope_nm_s_rad: slope,
+        });
+    }
+    Ok(InverseTrim {
+        value,
+        equilibrium: Equilibrium {
+            omega_rad_s: target_omega_rad_s,
+            stability: Stability::Stable,
+            crossing: Crossing::Root {
+                torque_slope_nm_s_rad: slope,
+            },
+            trim,
+        },
+    })
+}
+
+/// What a rotor released at some speed does, searched by trims.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Release {
+    /// Reaches this stable autorotation (μ < 1).
+    Settles(Box<Equilibrium>),
+    /// Spins up past the top of the searched range (still autorotating).
+    Overspeeds,
+    /// Slows down to a stable *windmilling* state with μ ≥ 1 (most of the
+    /// disk in reverse flow): the rotor has lost its rpm, not autorotating.
+    Windmills(Box<Equilibrium>),
+    /// Slows down with no equilibrium above the bottom of the range (or
+    /// below a speed where the flapping has no periodic solution, e.g. the
+    /// high-advance-ratio flap instability): it stops.
+    Stops,
+}
+
+impl Release {
+    /// Whether this is an autorotation (settling at μ < 1 or spinning up).
+    pub fn autorotates(&self) -> bool {
+        matches!(self, Release::Settles(_) | Release::Overspeeds)
+    }
+}
+
+/// Release a rotor at `omega0_rad_s` (inputs of `maneuver` at t = 0): the sign
+/// of ⟨Q⟩ there gives the direction; the first sign change of ⟨Q⟩ in that
+/// direction (steps of 10 % of Ω0, within [omega_min, omega_max]) is refined
+/// into the equilibrium it reaches.
+pub fn release(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    omega0_rad_s: f64,
+    omega_min_rad_s: f64,
+    omega_max_rad_s: f64,
+    options: EquilibriumOptions,
+) -> Result<Release, TrimError> {
+    let mut analysis = TorqueAnalysis::new(model, maneuver, options);
+    let q0 = analysis.net_torque(omega0_rad_s)?;
+    let step = 0.1 * omega0_rad_s * if q0 > 0.0 { 1.0 } else { -1.0 };
+    let mut prev = omega0_rad_s;
+    loop {
+        let next = prev + step;
+        if next > omega_max_rad_s {
+            return Ok(Release::Overspeeds);
+        }
+        if next < omega_min_rad_s || next <= 0.0 {
+            return Ok(Release::Stops);
+        }
+        let q = match analysis.net_torque(next) {
+            Ok(q) => q,
+            // Slowing into a speed with no periodic flapping: it keeps slowing.
+            Err(_) if step < 0.0 => return Ok(Release::Stops),
+            Err(e) => return Err(e),
+        };
+        if q.signum() != q0.signum() {
+            let (lo, hi) = if next < prev {
+                (next, prev)
+            } else {
+                (prev, next)
+            };
+            let eq = analysis.refine(lo, hi)?;
+            return Ok(if eq.trim.averages.mu >= 1.0 {
+                Release::Windmills(Box::new(eq))
+            } else {
+                Release::Settles(Box::new(eq))
+            });
+        }
+        prev = next;
+    }
+}
+
+/// When a shaft angle counts as autorotating, for [`minimum_shaft_angle_by`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AutorotationCriterion {
+    /// The rotor spun to this speed and released at the full airspeed
+    /// reaches a stable autorotation ([`release`]).
+    Release { omega0_rad_s: f64 },
+    /// A stable autorotation (⟨Q⟩ passing smoothly through zero — not a jump
+    /// between flapping branches — below `max_advance_ratio`) exists somewhere
+    /// in the rotor-speed range: what a rotor reaches when the airspeed is raised slowly from
+    /// zero while it turns (the tunnel procedure of the paper's Table 3, for
+    /// sections whose data do not depend on Reynolds number: the equilibria
+    /// then scale with V, so the rotor stays above the hump speed).
+    /// Equilibria at μ ≥ `max_advance_ratio` are windmilling, not
+    /// autorotation (near μ = 1 the reverse-flow region reaches the blade tip
+    /// and a low-rpm, low-lift equilibrium appears; 0.9 excludes it).
+    Exists {
+        scan_points: usize,
+        max_advance_ratio: f64,
+    },
+}
+
+/// The smallest shaft angle found by [`minimum_shaft_angle`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct MinimumShaftAngle {
+    pub shaft_angle_rad: f64,
+    /// The stable autorotation the released rotor reaches there.
+    pub equilibrium: Equilibrium,
+}
+
+/// The paper's Table 3 procedure: the smallest shaft angle in [lo, hi] at
+/// which a rotor spun to `release_omega_rad_s` and released reaches a stable
+/// autorotation. Scanned in steps of at most 1°, then bisected to 0.005°.
+/// `Ok(None)` when the rotor autorotates nowhere in the range.
+#[allow(clippy::too_many_arguments)]
+pub fn minimum_shaft_angle(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    release_omega_rad_s: f64,
+    lo_rad: f64,
+    hi_rad: f64,
+    omega_min_rad_s: f64,
+    omega_max_rad_s: f64,
+    options: EquilibriumOptions,
+) -> Result<Option<MinimumShaftAngle>, EquilibriumError> {
+    minimum_shaft_angle_by(
+        model,
+        maneuver,
+        AutorotationCriterion::Release {
+            omega0_rad_s: release_omega_rad_s,
+        },
+        lo_rad,
+        hi_rad,
+        omega_min_rad_s,
+        omega_max_rad_s,
+        options,
+    )
+}
+
+/// Whether the shaft angle `alpha_rad` autorotates by `criterion`, as a
+/// [`Release`] (for `Exists`: the fastest stable autorotation with μ < 1).
+#[allow(clippy::too_many_arguments)]
+pub fn autorotation_at(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    criterion: AutorotationCriterion,
+    alpha_rad: f64,
+    omega_min_rad_s: f64,
+    omega_max_rad_s: f64,
+    options: EquilibriumOptions,
+) -> Result<Release, TrimError> {
+    let m = TrimInput::ShaftAngle.apply(maneuver, alpha_rad);
+    match criterion {
+        AutorotationCriterion::Release { omega0_rad_s } => release(
+            model,
+            &m,
+            omega0_rad_s,
+            omega_min_rad_s,
+            omega_max_rad_s,
+            options,
+        ),
+        AutorotationCriterion::Exists {
+            scan_points,
+            max_advance_ratio,
+        } => {
+            let n = scan_points.max(3);
+            let omegas: Vec<f64> = (0..n)
+                .map(|k| {
+                    omega_min_rad_s
+                        + (omega_max_rad_s - omega_min_rad_s) * k as f64 / (n - 1) as f64
+                })
+                .collect();
+            let mut analysis = TorqueAnalysis::new(model, &m, options);
+            let curve = analysis.torque_curve(&omegas);
+            let eqs = analysis.equilibria(&curve)?;
+            Ok(eqs
+                .into_iter()
+                .filter(|e| {
+                    e.stability == Stability::Stable
+                        && e.trim.averages.mu < max_advance_ratio
+                        && matches!(e.crossing, Crossing::Root { .. })
+                })
+                .max_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s))
+                .map_or(Release::Stops, |e| Release::Settles(Box::new(e))))
+        }
+    }
+}
+
+/// [`minimum_shaft_angle`] with a choice of criterion.
+#[allow(clippy::too_many_arguments)]
+pub fn minimum_shaft_angle_by(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    criterion: AutorotationCriterion,
+    lo_rad: f64,
+    hi_rad: f64,
+    omega_min_rad_s: f64,
+    omega_max_rad_s: f64,
+    options: EquilibriumOptions,
+) -> Result<Option<MinimumShaftAngle>, EquilibriumError> {
+    let outcome = |alpha: f64| {
+        autorotation_at(
+            model,
+            maneuver,
+            criterion,
+            alpha,
+            omega_min_rad_s,
+            omega_max_rad_s,
+            options,
+        )
+    };
+    let autorotates = |r: &Release| r.autorotates();
+    let n = (((hi_rad - lo_rad) / 1f64.to_radians()).ceil() as usize).max(1);
+    let grid: Vec<f64> = (0..=n)
+        .map(|k| lo_rad + (hi_rad - lo_rad) * k as f64 / n as f64)
+        .collect();
+    let mut below = None;
+    let mut above = None;
+    for &alpha in &grid {
+        let r = outcome(alpha)?;
+        if autorotates(&r) {
+            above = Some((alpha, r));
+            break;
+        }
+        below = Some(alpha);
+    }
+    let Some((mut a_hi, mut r_hi)) = above else {
+        return Ok(None);
+    };
+    if let Some(mut a_lo) = below {
+        while (a_hi - a_lo) > 0.005f64.to_radians() {
+            let mid = 0.5 * (a_lo + a_hi);
+            let r = outcome(mid)?;
+            if autorotates(&r) {
+                a_hi = mid;
+                r_hi = r;
+            } else {
+                a_lo = mid;
+            }
+        }
+    }
+    match r_hi {
+        Release::Settles(eq) => Ok(Some(MinimumShaftAngle {
+            shaft_angle_rad: a_hi,
+            equilibrium: *eq,
+        })),
+        _ => Err(EquilibriumError::NoStableEquilibrium {
+            omega_lo_rad_s: omega_min_rad_s,
+            omega_hi_rad_s: omega_max_rad_s,
+            torque_lo_nm: f64::NAN,
+            torque_hi_nm: f64::NAN,
+            detail: format!(
+                " (at the minimum shaft angle {:.3}° the released rotor spins up beyond the range)",
+                a_hi.to_degrees()
+            ),
+        }),
+    }
 }

@@ -36,6 +36,9 @@ pub struct TrimOptions {
     /// Convergence: largest periodicity residual, in rad (flap angle, flap
     /// rate/Ω, induced velocity/ΩR).
     pub tolerance: f64,
+    /// If `tolerance` cannot be reached (non-smooth section data can stall
+    /// Newton near round-off), a residual below this is still accepted.
+    pub accept_tolerance: f64,
     pub max_iterations: usize,
     /// Revolutions of plain time-marching before Newton (a robust start).
     pub warmup_revs: usize,
@@ -48,9 +51,10 @@ impl Default for TrimOptions {
         TrimOptions {
             step_rad: PI / 180.0,
             tolerance: 1e-11,
+            accept_tolerance: 1e-9,
             max_iterations: 40,
             warmup_revs: 2,
-            max_march_revs: 200,
+            max_march_revs: 40,
         }
     }
 }
@@ -284,6 +288,9 @@ impl<'a> Trimmer<'a> {
         };
         while norm > self.options.tolerance {
             if iterations >= self.options.max_iterations {
+                if norm <= self.options.accept_tolerance {
+                    break;
+                }
                 return Err(not_converged(iterations, norm));
             }
             iterations += 1;
@@ -327,6 +334,9 @@ impl<'a> Trimmer<'a> {
                 // slow mode making the Jacobian nearly singular): time-march,
                 // which contracts towards the attracting orbit, then retry.
                 None => {
+                    if norm <= self.options.accept_tolerance {
+                        break;
+                    }
                     if marched >= self.options.max_march_revs {
                         return Err(not_converged(iterations, norm));
                     }
