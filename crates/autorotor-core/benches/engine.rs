@@ -125,3 +125,39 @@ fn fig14_manoeuvre_6s(bencher: divan::Bencher, section: &str) {
             .steps
     });
 }
+
+/// One periodic trim at 376 rpm from a flat rotor (cold start).
+#[divan::bench(sample_count = 20)]
+fn periodic_trim_cold(bencher: divan::Bencher) {
+    use autorotor_core::trim::{TrimOptions, Trimmer};
+    let m = model(Section::Parametric(ParametricAirfoil::default()));
+    let man = Maneuver::steady(deg_to_rad(4.0), 36.48, deg_to_rad(6.0));
+    bencher.bench_local(|| {
+        let mut t = Trimmer::new(&m, &man, TrimOptions::default());
+        t.trim(rpm_to_rad_s(376.0), None)
+            .unwrap()
+            .averages
+            .net_torque_nm
+    });
+}
+
+/// Free autorotation trim: a 10-point torque scan over 300–450 rpm and the
+/// refinement of its stable root.
+#[divan::bench(sample_count = 10)]
+fn autorotation_trim_30ft(bencher: divan::Bencher) {
+    use autorotor_core::equilibria::{autorotation_trim, EquilibriumOptions};
+    let m = model(Section::Parametric(ParametricAirfoil::default()));
+    let man = Maneuver::steady(deg_to_rad(4.0), 36.48, deg_to_rad(6.0));
+    bencher.bench_local(|| {
+        autorotation_trim(
+            &m,
+            &man,
+            rpm_to_rad_s(300.0),
+            rpm_to_rad_s(450.0),
+            10,
+            EquilibriumOptions::default(),
+        )
+        .unwrap()
+        .omega_rad_s
+    });
+}

@@ -10,7 +10,8 @@
 //! integrated with the simulator's own RK4 and right-hand side (so a trim is a
 //! periodic orbit of exactly the discrete system a simulation runs). The fixed
 //! point is found by Newton's method with a finite-difference Jacobian (the
-//! shooting/monodromy method), reused while it keeps converging.
+//! shooting/monodromy method), kept while it converges fast (chord method)
+//! and reused by warm starts at nearby rotor speeds.
 //!
 //! Inflow: Pitt–Peters carries $v_i$ as a periodic state; quasi-static solves
 //! Glauert with the 1/b-revolution mean thrust (a residual of the same Newton
@@ -137,6 +138,8 @@ pub struct Trimmer<'a> {
     x: Vec<f64>,
     /// Steps per 1/b revolution.
     n_sub: usize,
+    /// The last Jacobian computed and its rotor speed (a warm start's chord).
+    last_jacobian: Option<(f64, Vec<Vec<f64>>)>,
 }
 
 impl<'a> Trimmer<'a> {
@@ -156,6 +159,7 @@ impl<'a> Trimmer<'a> {
             sys,
             options,
             n_sub,
+            last_jacobian: None,
         }
     }
 
@@ -274,7 +278,11 @@ impl<'a> Trimmer<'a> {
 
         let mut r = vec![0.0; m];
         let mut r_trial = vec![0.0; m];
-        let mut jac: Option<Vec<Vec<f64>>> = None;
+        // A warm start also reuses the last Jacobian if it is from a nearby Ω.
+        let mut jac: Option<Vec<Vec<f64>>> = match (guess, &self.last_jacobian) {
+            (Some(_), Some((w, j))) if (w / omega - 1.0).abs() < 0.2 => Some(j.clone()),
+            _ => None,
+        };
         self.segment_residual(omega, &z, &mut r)?;
         let mut norm = max_abs(&r);
         let mut iterations = 0;
@@ -296,7 +304,11 @@ impl<'a> Trimmer<'a> {
             iterations += 1;
             let (j, fresh) = match jac.take() {
                 Some(j) => (j, false),
-                None => (self.jacobian(omega, &z, &r)?, true),
+                None => {
+                    let j = self.jacobian(omega, &z, &r)?;
+                    self.last_jacobian = Some((omega, j.clone()));
+                    (j, true)
+                }
             };
             // Newton step with backtracking: halve it until the residual drops.
             let mut accepted = None;
@@ -408,14 +420,16 @@ impl<'a> Trimmer<'a> {
         let b = model.blades();
         self.load(omega, z);
         let state = self.x.clone();
-        let n_rev = b * self.n_sub;
+        // Rotor totals are 1/b-periodic and blade n over this segment is
+        // blade 1 at ψ + 2π(n−1)/b: one segment gives the whole revolution.
+        let n_sub = self.n_sub;
+        let n_rev = b * n_sub;
         let h = 2.0 * PI / (n_rev as f64 * omega);
         let u = self.sys.inputs(0.0);
         let disk = self.sys.disk_flow(&u);
         let mut avg = RevolutionAverages::default();
-        let mut samples = Vec::with_capacity(n_rev);
-        let mut flap_at_180 = 0.0;
-        for k in 0..n_rev {
+        let mut samples = vec![(0.0, 0.0); n_rev];
+        for k in 0..n_sub {
             let loads = self.sys.total_loads(0.0, &self.x);
             let (net, _) = self.sys.rotor_torque_balance(&u, &self.x, loads.torque_nm);
             avg.thrust_n += loads.thrust_n;
@@ -425,14 +439,15 @@ impl<'a> Trimmer<'a> {
             avg.net_torque_nm += net;
             avg.profile_power_w += loads.profile_power_w;
             avg.induced_velocity_m_s += self.x[idx::INFLOW];
-            samples.push((self.x[idx::PSI], self.x[idx::BETA0]));
-            if k == n_rev / 2 {
-                flap_at_180 = self.x[idx::BETA0];
+            for n in 0..b {
+                let j = n * n_sub + k;
+                samples[j] = (2.0 * PI * j as f64 / n_rev as f64, self.x[idx::BETA0 + n]);
             }
             self.rk.step(&self.sys, k as f64 * h, h, &mut self.x);
         }
+        let flap_at_180 = samples[n_rev / 2].1;
         let v_end = self.x[idx::INFLOW];
-        let n = n_rev as f64;
+        let n = n_sub as f64;
         for v in [
             &mut avg.thrust_n,
             &mut avg.h_force_n,
@@ -460,8 +475,9 @@ impl<'a> Trimmer<'a> {
         let t_scale = self.sys.thrust_per_2rho_a(avg.thrust_n);
         let glauert_residual = match model.options.inflow {
             InflowModel::Prescribed { .. } => 0.0,
-            // Exact revolution integral of the residual: RK4 integrates
-            // v̇ = −(3π/4R)·residual, so ∫residual = −(4R/3π)(v_end − v_start).
+            // Exact integral of the residual over the (1/b-periodic) segment:
+            // RK4 integrates v̇ = −(3π/4R)·residual, so
+            // ∫residual = −(4R/3π)(v_end − v_start).
             InflowModel::PittPeters => {
                 -(4.0 * r / (3.0 * PI)) * (v_end - state[idx::INFLOW])
                     / (n * h)
