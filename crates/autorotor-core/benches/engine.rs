@@ -161,3 +161,27 @@ fn autorotation_trim_30ft(bencher: divan::Bencher) {
         .omega_rad_s
     });
 }
+
+/// One point of the paper's Table 3 map: the 3 ft model at θ0 = 2°,
+/// α_s = 12°, V = 60 ft/s, a 20-point torque curve over 200–2500 rpm with its
+/// equilibria. (The map is 3 collectives × 40 shaft angles of these.)
+#[divan::bench(sample_count = 5)]
+fn table3_point_3ft(bencher: divan::Bencher) {
+    use autorotor_core::equilibria::{EquilibriumOptions, TorqueAnalysis};
+    let p = presets::find("model-3ft").unwrap();
+    let m = RotorModel::new(
+        p.rotor,
+        AeroModel::Section(Section::Parametric(p.section)),
+        Atmosphere::sea_level(),
+        ModelOptions::default(),
+    );
+    let man = Maneuver::steady(deg_to_rad(12.0), 60.0 * 0.3048, deg_to_rad(2.0));
+    let omegas: Vec<f64> = (0..20)
+        .map(|k| rpm_to_rad_s(200.0 + 2300.0 * k as f64 / 19.0))
+        .collect();
+    bencher.bench_local(|| {
+        let mut a = TorqueAnalysis::new(&m, &man, EquilibriumOptions::default());
+        let curve = a.torque_curve(&omegas);
+        a.equilibria(&curve).unwrap().len()
+    });
+}
