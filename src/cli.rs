@@ -5,10 +5,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use autorotor_core::units::rad_s_to_rpm;
-use clap::{Args, Parser, Subcommand};
+use clap::{ArgMatches, Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
 
 use crate::config::build::{build, WARN_STEPS};
-use crate::config::{self, schema};
+use crate::config::{self, schema, Purpose};
 use crate::error::AppError;
 use crate::format::csv_num;
 use crate::format::significant as sig;
@@ -18,8 +18,87 @@ const EXIT_CODES: &str = "\
 Exit codes:
   0  success
   1  numerical failure: the simulation stopped (non-finite state, inflow solve failed,
-     run-away rotor); the files written so far are kept
+     run-away rotor), a trim did not converge, or no equilibrium was found where one
+     was required; the files written so far are kept
   2  bad input (configuration, command line, airfoil file) or an I/O error";
+
+const STEADY_NOTE: &str = "\
+CONFIG is the TOML file of `autorotor simulate` (its --help lists the keys); the
+steady inputs are the manoeuvre schedules' values at t = 0, held constant, and
+maneuver.duration_s is not needed. The rotor-speed range, scan points and release
+speed are the [equilibria] keys.";
+
+const TRIM_ABOUT: &str = "\
+Periodic trim of the rotor described by CONFIG at its steady inputs:
+  --rpm R                     at the fixed rotor speed R
+  (no flag)                   the free autorotation trim: the fastest stable
+                              equilibrium (net torque 0) in the [equilibria] range
+  --target-rpm R --solve-for INPUT [--range LO:HI]
+                              inverse trim: the value of INPUT (shaft-angle, airspeed
+                              or collective) at which the rotor autorotates stably at R
+Prints rotor speed, forces, torques, coefficients, μ, λ, v_i, flap harmonics,
+β at ψ = 0° and 180°, and the solver's residuals; with --out DIR writes
+  trim.json             the same numbers, each unit in its name
+  config.resolved.toml  the configuration with every value explicit";
+
+const TORQUE_CURVE_ABOUT: &str = "\
+Trim the rotor at `equilibria.points` rotor speeds evenly spaced over the
+[equilibria] range, find where the net torque crosses zero, and write into DIR:
+  torque_curve.csv      one row per rotor speed (a failed trim: converged = false,
+                        empty numbers, its error)
+  equilibria.json       each equilibrium (rotor speed, stability, root with slope or
+                        jump, trim), the hump speed, and what a rotor released at
+                        equilibria.release_rotor_speed_rpm does
+  config.resolved.toml  the configuration with every value explicit";
+
+const HUMP_ABOUT: &str = "\
+The hump speed (the lowest unstable equilibrium: released below it the rotor slows
+down) and the stable equilibria over the [equilibria] range, and what a rotor
+released at equilibria.release_rotor_speed_rpm does. No hump speed in the range is
+a normal answer (exit code 0).
+With --min-shaft-angle: the smallest shaft angle in --range (default 0:45°) at which
+a rotor released at the release speed reaches a stable autorotation, with the rotor
+speed and advance ratio there (the paper's Table 3); with --criterion exists, the
+smallest at which a stable autorotation (a root, not a jump, at μ < 0.9) exists in
+the [equilibria] range.
+With --out DIR writes hump.json and config.resolved.toml.";
+
+const SWEEP_ABOUT: &str = "\
+Run a steady analysis at every point of a grid of configuration values.
+Each axis is `--param KEY=START:STOP:STEP` (START, START+STEP, … up to STOP) or
+`--values KEY=V1,V2,…`, KEY any dotted key with a number (`maneuver.shaft_angle_deg`,
+`atmosphere.density_kg_m3`, `rotor.hinge_offset_m`, `airfoil.cd0`,
+`maneuver.shaft_angle_deg.dip.depth`, …). Each value is written into the
+configuration as if it were in the file, and every point is resolved and checked
+like a configuration of its own.
+Grid order: the cartesian product of the axes in command-line order, row-major:
+the first axis varies slowest, the last fastest (with axis indices i1, i2, i3, …
+counted from 0 and axis lengths n2, n3, …, the point is i = (i1·n2 + i2)·n3 + i3 …).
+Analyses, at each point:
+  trim          periodic trim at the initial rotor speed (initial.rotor_speed_rpm)
+  autorotation  free autorotation trim over the [equilibria] range
+  equilibria    torque curve, equilibria, hump speed and release outcome
+Writes into DIR:
+  sweep.csv           the grid keys, then converged, rotor_speed_rpm, torques,
+                      coefficients, μ, λ, lift, drag, L/D, flap harmonics, β at 0° and
+                      180° (…, hump_speed_rpm for equilibria) and error; a failed point
+                      has empty numbers and its error
+  sweep.json          the grid definition and the same rows
+  sweep.config.toml   the configuration the values were written into (the input,
+                      airfoil paths made absolute): the same sweep of it reproduces
+                      the files byte for byte
+Points run in parallel (--jobs); the files are the same whatever the number of
+jobs. With --shard K/N only the points i with i mod N = K − 1 run, and DIR gets
+sweep-part-K-of-N.json; `autorotor merge` joins the N parts into the files above,
+byte for byte those of an unsharded run (for Slurm job arrays or a Dask/Ray
+cluster driving the CLI).";
+
+const MERGE_ABOUT: &str = "\
+Join the part files of a sharded sweep (`autorotor sweep --shard K/N`) into
+sweep.csv, sweep.json and sweep.config.toml in DIR, byte for byte those of the
+same sweep unsharded. PART is a part file or a directory holding part files. The
+parts must be of one sweep (same configuration, analysis, grid, shard count and
+autorotor version), all N present, none twice.";
 
 const SIMULATE_ABOUT: &str = "\
 Run a time simulation of the rotor described by CONFIG (TOML) and write into DIR:
@@ -42,9 +121,200 @@ pub enum Command {
     /// Run a time simulation and write its outputs into a directory.
     #[command(long_about = SIMULATE_ABOUT, after_help = EXIT_CODES, after_long_help = simulate_long_help())]
     Simulate(SimulateArgs),
+    /// Periodic trim: at a fixed rotor speed, the free autorotation, or an inverse trim.
+    #[command(long_about = TRIM_ABOUT, after_help = EXIT_CODES, after_long_help = steady_long_help())]
+    Trim(TrimArgs),
+    /// Net torque against rotor speed, and its equilibria.
+    #[command(long_about = TORQUE_CURVE_ABOUT, after_help = EXIT_CODES, after_long_help = steady_long_help())]
+    TorqueCurve(TorqueCurveArgs),
+    /// The hump speed and what a released rotor does; or the minimum shaft angle.
+    #[command(long_about = HUMP_ABOUT, after_help = EXIT_CODES, after_long_help = steady_long_help())]
+    Hump(HumpArgs),
+    /// Run a steady analysis over a grid of configuration values (parallel, shardable).
+    #[command(long_about = SWEEP_ABOUT, after_help = EXIT_CODES, after_long_help = steady_long_help())]
+    Sweep(SweepArgs),
+    /// Merge the part files of a sharded sweep.
+    #[command(long_about = MERGE_ABOUT, after_help = EXIT_CODES)]
+    Merge(MergeArgs),
     /// List the built-in rotor presets, or print one as TOML.
     #[command(after_help = EXIT_CODES)]
     Presets(PresetsArgs),
+}
+
+fn steady_long_help() -> String {
+    format!("{STEADY_NOTE}\n\n{EXIT_CODES}")
+}
+
+/// A closed interval LO:HI of `--range`, in the input's user unit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interval {
+    pub lo: f64,
+    pub hi: f64,
+}
+
+/// `LO:HI` with finite LO < HI.
+fn parse_interval(s: &str) -> Result<Interval, String> {
+    let (lo, hi) = s
+        .split_once(':')
+        .ok_or_else(|| format!("`{s}` is not LO:HI (e.g. 0:45)"))?;
+    let num = |t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("`{t}` is not a finite number"))
+    };
+    let (lo, hi) = (num(lo)?, num(hi)?);
+    if lo < hi {
+        Ok(Interval { lo, hi })
+    } else {
+        Err(format!("LO must be below HI (got {s})"))
+    }
+}
+
+/// A rotor speed in rpm: finite and > 0.
+fn parse_rpm(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        Ok(_) => Err(format!(
+            "the rotor speed must be a finite number > 0 rpm (got {s})"
+        )),
+        Err(_) => Err(format!("`{s}` is not a number")),
+    }
+}
+
+/// The input an inverse trim solves for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SolveFor {
+    /// maneuver.shaft_angle_deg (--range in degrees, default 0:45).
+    ShaftAngle,
+    /// maneuver.airspeed_m_s (--range in m/s, default 1:100).
+    Airspeed,
+    /// maneuver.collective_deg (--range in degrees, default -5:15).
+    Collective,
+}
+
+#[derive(Debug, Args)]
+pub struct TrimArgs {
+    /// Configuration file (TOML), as for `simulate`.
+    pub config: PathBuf,
+    /// Trim at this fixed rotor speed, rpm (instead of the free autorotation).
+    #[arg(long, value_name = "R", value_parser = parse_rpm, conflicts_with_all = ["target_rpm", "solve_for", "range"])]
+    pub rpm: Option<f64>,
+    /// Inverse trim: the rotor speed to autorotate at, rpm (with --solve-for).
+    #[arg(long, value_name = "R", value_parser = parse_rpm, requires = "solve_for")]
+    pub target_rpm: Option<f64>,
+    /// Inverse trim: the input to solve for (with --target-rpm).
+    #[arg(long, value_name = "INPUT", value_enum, requires = "target_rpm")]
+    pub solve_for: Option<SolveFor>,
+    /// Inverse trim: search range of the input, degrees or m/s [default: shaft-angle 0:45,
+    /// airspeed 1:100, collective -5:15].
+    #[arg(long, value_name = "LO:HI", value_parser = parse_interval, requires = "solve_for", allow_hyphen_values = true)]
+    pub range: Option<Interval>,
+    /// Output directory for trim.json and config.resolved.toml (created if missing).
+    #[arg(long, short, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print nothing on success.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct TorqueCurveArgs {
+    /// Configuration file (TOML), as for `simulate`.
+    pub config: PathBuf,
+    /// Output directory (created if missing; existing output files are replaced).
+    #[arg(long, short, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Print nothing on success.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct HumpArgs {
+    /// Configuration file (TOML), as for `simulate`.
+    pub config: PathBuf,
+    /// Output directory for hump.json and config.resolved.toml (created if missing).
+    #[arg(long, short, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Find the smallest shaft angle at which a rotor released at
+    /// equilibria.release_rotor_speed_rpm autorotates (the paper's Table 3).
+    #[arg(long)]
+    pub min_shaft_angle: bool,
+    /// Shaft-angle range of --min-shaft-angle, degrees [default: 0:45].
+    #[arg(long, value_name = "LO:HI", value_parser = parse_interval, requires = "min_shaft_angle", allow_hyphen_values = true)]
+    pub range: Option<Interval>,
+    /// When a shaft angle counts as autorotating, for --min-shaft-angle.
+    #[arg(long, value_enum, default_value_t = Criterion::Release, requires = "min_shaft_angle")]
+    pub criterion: Criterion,
+    /// Print nothing on success.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// When `hump --min-shaft-angle` counts a shaft angle as autorotating.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Criterion {
+    /// A rotor released at equilibria.release_rotor_speed_rpm reaches a stable autorotation.
+    Release,
+    /// A stable autorotation (a root of the net torque, not a jump between flapping
+    /// branches, at μ < 0.9) exists in the [equilibria] range.
+    Exists,
+}
+
+/// What `sweep` computes at each grid point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Analysis {
+    /// Free autorotation trim over the [equilibria] range.
+    Autorotation,
+    /// Periodic trim at the initial rotor speed.
+    Trim,
+    /// Torque curve, equilibria, hump speed and release outcome.
+    Equilibria,
+}
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// Configuration file (TOML), as for `simulate`.
+    pub config: PathBuf,
+    /// A grid axis: KEY=START:STOP:STEP (repeatable).
+    #[arg(long = "param", value_name = "KEY=START:STOP:STEP", value_parser = crate::sweep::grid::parse_range_axis)]
+    pub params: Vec<crate::sweep::grid::Axis>,
+    /// A grid axis of listed values: KEY=V1,V2,… (repeatable).
+    #[arg(long = "values", value_name = "KEY=V1,V2,...", value_parser = crate::sweep::grid::parse_values_axis)]
+    pub values: Vec<crate::sweep::grid::Axis>,
+    /// What to compute at each grid point.
+    #[arg(long, value_enum)]
+    pub analysis: Analysis,
+    /// Output directory (created if missing; existing output files are replaced).
+    #[arg(long, short, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Compute only shard K of N (1-based): the points i with i mod N = K − 1.
+    #[arg(long, value_name = "K/N", value_parser = crate::sweep::grid::parse_shard)]
+    pub shard: Option<crate::sweep::grid::Shard>,
+    /// Worker threads [default: the number of CPUs].
+    #[arg(long, short, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    pub jobs: Option<u16>,
+    /// Print nothing on success (no progress bar, no summary line).
+    #[arg(long, short)]
+    pub quiet: bool,
+    /// The axes in command-line order (filled in after parsing).
+    #[arg(skip)]
+    pub axes: Vec<crate::sweep::grid::Axis>,
+}
+
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// Part files (sweep-part-K-of-N.json), or directories holding them.
+    #[arg(required = true, value_name = "PART")]
+    pub parts: Vec<PathBuf>,
+    /// Output directory (created if missing; existing output files are replaced).
+    #[arg(long, short, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Print nothing on success.
+    #[arg(long, short)]
+    pub quiet: bool,
 }
 
 #[derive(Debug, Args)]
@@ -100,9 +370,36 @@ fn simulate_long_help() -> String {
     s
 }
 
+/// `--param` and `--values` axes in command-line order.
+fn order_axes(args: &mut SweepArgs, matches: &ArgMatches) {
+    let Some(m) = matches.subcommand_matches("sweep") else {
+        return;
+    };
+    let index = |id: &str| -> Vec<usize> {
+        m.indices_of(id)
+            .map_or_else(Vec::new, |i| i.collect::<Vec<_>>())
+    };
+    let mut axes: Vec<(usize, crate::sweep::grid::Axis)> = index("params")
+        .into_iter()
+        .zip(args.params.drain(..))
+        .chain(index("values").into_iter().zip(args.values.drain(..)))
+        .collect();
+    axes.sort_by_key(|(i, _)| *i);
+    args.axes = axes.into_iter().map(|(_, a)| a).collect();
+}
+
+fn parse() -> Result<Cli, clap::Error> {
+    let matches = Cli::command().try_get_matches()?;
+    let mut cli = Cli::from_arg_matches(&matches)?;
+    if let Command::Sweep(args) = &mut cli.command {
+        order_axes(args, &matches);
+    }
+    Ok(cli)
+}
+
 /// Parse the arguments, run the command, print any error, return the exit code.
 pub fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match parse() {
         Ok(cli) => cli,
         Err(e) => {
             let code = if e.use_stderr() { 2 } else { 0 };
@@ -135,6 +432,11 @@ fn report(err: AppError) {
 fn dispatch(cmd: &Command) -> Result<(), AppError> {
     match cmd {
         Command::Simulate(args) => simulate(args),
+        Command::Trim(args) => crate::commands::trim::run(args),
+        Command::TorqueCurve(args) => crate::commands::curve::torque_curve(args),
+        Command::Hump(args) => crate::commands::curve::hump(args),
+        Command::Sweep(args) => crate::sweep::run(args),
+        Command::Merge(args) => crate::sweep::merge::run(args),
         Command::Presets(args) => {
             match &args.show {
                 Some(name) => print!("{}", crate::presets::show(name)?),
@@ -146,7 +448,7 @@ fn dispatch(cmd: &Command) -> Result<(), AppError> {
 }
 
 fn simulate(args: &SimulateArgs) -> Result<(), AppError> {
-    let loaded = config::load(&args.config)?;
+    let loaded = config::load(&args.config, Purpose::Simulate)?;
     let res = &loaded.resolved;
     let setup = build(res, &loaded.src)?;
     let steps = setup.estimate.total();

@@ -3,7 +3,7 @@
 //! | exit code | meaning |
 //! |---|---|
 //! | 0 | success |
-//! | 1 | numerical failure: the simulation stopped ([`SimulationError`], or a run-away rotor) |
+//! | 1 | numerical failure: the simulation stopped ([`SimulationError`], or a run-away rotor), a trim did not converge, or no equilibrium was found where one was required |
 //! | 2 | bad input (configuration, command line) or an I/O error |
 //!
 //! Configuration errors are [`miette`] diagnostics that point at the offending
@@ -142,6 +142,10 @@ pub enum AppError {
     /// The simulation failed numerically (exit code 1).
     #[error("the simulation failed: {0}")]
     Simulation(SimulationError),
+    /// A steady analysis found no answer: a trim did not converge, or no
+    /// equilibrium or input value exists where one was asked for (exit code 1).
+    #[error("{message}")]
+    Unsolved { message: String, help: String },
 }
 
 impl AppError {
@@ -149,7 +153,7 @@ impl AppError {
     pub fn exit_code(&self) -> ExitCode {
         ExitCode::from(match self {
             AppError::Config(_) | AppError::Io { .. } | AppError::Usage(_) => 2,
-            AppError::Simulation(_) => 1,
+            AppError::Simulation(_) | AppError::Unsolved { .. } => 1,
         })
     }
 
@@ -175,6 +179,7 @@ impl Diagnostic for AppError {
             AppError::Io { .. } => Some(Box::new("autorotor::io")),
             AppError::Usage(_) => Some(Box::new("autorotor::usage")),
             AppError::Simulation(_) => Some(Box::new("autorotor::simulation")),
+            AppError::Unsolved { .. } => Some(Box::new("autorotor::unsolved")),
         }
     }
 
@@ -186,6 +191,7 @@ impl Diagnostic for AppError {
                  numerics.step_deg, a different [initial] state or milder [maneuver] inputs \
                  may help (exit code 1)",
             )),
+            AppError::Unsolved { help, .. } => Some(Box::new(help)),
             _ => None,
         }
     }

@@ -14,6 +14,27 @@ pub fn csv_num(v: f64) -> String {
     shortest(v)
 }
 
+/// A text CSV cell: line breaks become "; ", and a cell with a comma or a
+/// quote is quoted (RFC 4180).
+pub fn csv_text(s: &str) -> String {
+    let flat = s.trim().replace("\r\n", "; ").replace(['\n', '\r'], "; ");
+    if flat.contains([',', '"']) {
+        format!("\"{}\"", flat.replace('"', "\"\""))
+    } else {
+        flat
+    }
+}
+
+/// Pretty-printed JSON with a final newline. serde_json writes non-finite
+/// numbers as `null`; the plain output structs cannot fail to serialise, but
+/// a valid file is kept if one ever does.
+pub fn json_pretty<T: serde::Serialize>(value: &T) -> String {
+    let mut text = serde_json::to_string_pretty(value)
+        .unwrap_or_else(|e| format!("{{\"error\": {}}}", serde_json::Value::from(e.to_string())));
+    text.push('\n');
+    text
+}
+
 /// An optional number for a CSV cell (`None` → empty).
 pub fn csv_opt(v: Option<f64>) -> String {
     v.map_or_else(String::new, csv_num)
@@ -140,6 +161,14 @@ pub fn user_units(si: f64, to_user: impl Fn(f64) -> f64, to_si: impl Fn(f64) -> 
 mod tests {
     use super::*;
     use autorotor_core::units::{deg_to_rad, rad_s_to_rpm, rad_to_deg, rpm_to_rad_s};
+
+    #[test]
+    fn text_cells_are_quoted_when_needed() {
+        assert_eq!(csv_text("plain text"), "plain text");
+        assert_eq!(csv_text("a, b"), "\"a, b\"");
+        assert_eq!(csv_text("say \"x\""), "\"say \"\"x\"\"\"");
+        assert_eq!(csv_text("one\ntwo"), "one; two");
+    }
 
     #[test]
     fn numbers_round_trip() {

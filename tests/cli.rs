@@ -620,6 +620,11 @@ fn help_documents_exit_codes() {
     for args in [
         &["--help"][..],
         &["simulate", "--help"],
+        &["trim", "--help"],
+        &["torque-curve", "--help"],
+        &["hump", "--help"],
+        &["sweep", "--help"],
+        &["merge", "--help"],
         &["presets", "--help"],
     ] {
         let o = autorotor(args);
@@ -670,4 +675,780 @@ fn config_reference_doc_matches_help() {
         "docs/config.md is stale: regenerate its block with \
          `autorotor simulate --help | sed -n '/^Configuration keys/,$p'`"
     );
+}
+
+// ---- steady commands: trim, torque-curve, hump, sweep, merge --------------
+
+/// The 30 ft rotor at the paper's operating point for the steady commands:
+/// no duration; a narrow rotor-speed range around the autorotation (about
+/// 375 rpm) with few scan points, and a coarse azimuth step and quadrature
+/// (debug binary: keep it fast).
+const STEADY: &str = r#"
+preset = "prototype-30ft"
+
+[numerics]
+step_deg = 5.0
+lift_points = 8
+tip_points = 2
+
+[initial]
+rotor_speed_rpm = 380.0
+
+[maneuver]
+airspeed_m_s = 36.48
+shaft_angle_deg = 4.0
+
+[equilibria]
+min_rotor_speed_rpm = 330.0
+max_rotor_speed_rpm = 430.0
+points = 5
+"#;
+
+/// The 6 ft rotor at the paper's Fig. 11/12 conditions (equations.md §11).
+const SIX_FT: &str = r#"
+preset = "lock-townend-6ft"
+
+[numerics]
+step_deg = 2.0
+
+[initial]
+rotor_speed_rad_s = 76.0
+
+[maneuver]
+airspeed_m_s = 9.7536
+shaft_angle_deg = 17.5
+collective_deg = 3.0
+
+[equilibria]
+min_rotor_speed_rpm = 100.0
+max_rotor_speed_rpm = 800.0
+points = 8
+"#;
+
+fn path_str(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+fn json_file(path: &Path) -> serde_json::Value {
+    let text = fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert_no_nan_or_inf(&text, &path.display().to_string());
+    serde_json::from_str(&text).expect("valid JSON")
+}
+
+fn num(v: &serde_json::Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+/// `trim CONFIG ARGS… --out DIR`, checked to succeed; returns trim.json.
+fn trim_json(config: &Path, out: &Path, args: &[&str]) -> serde_json::Value {
+    let mut all = vec!["trim", path_str(config), "--out", path_str(out)];
+    all.extend_from_slice(args);
+    let o = autorotor(&all);
+    assert_ok(&o);
+    json_file(&out.join("trim.json"))
+}
+
+#[test]
+fn trim_at_fixed_rpm_and_free_trim_are_consistent() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "steady.toml", STEADY);
+
+    let fixed = trim_json(&config, &tmp.path().join("fixed"), &["--rpm", "380"]);
+    assert_eq!(fixed["mode"], "fixed-rotor-speed");
+    assert_eq!(num(&fixed["trim"]["rotor_speed_rpm"]), 380.0);
+    let q380 = num(&fixed["trim"]["net_torque_nm"]);
+    // Above the stable autorotation (about 375 rpm) the rotor is braked.
+    assert!(q380 < -1.0, "{q380}");
+
+    let free_dir = tmp.path().join("free");
+    let o = autorotor(&["trim", path_str(&config), "--out", path_str(&free_dir)]);
+    assert_ok(&o);
+    let text = stdout(&o);
+    for label in ["rotor speed", "C_T", "L/D", "a0", "psi = 0°", "Glauert"] {
+        assert!(text.contains(label), "stdout lacks {label}:\n{text}");
+    }
+    let free = json_file(&free_dir.join("trim.json"));
+    assert_eq!(free["mode"], "autorotation");
+    assert_eq!(free["equilibrium"]["stability"], "stable");
+    let rpm = num(&free["trim"]["rotor_speed_rpm"]);
+    assert!((360.0..380.0).contains(&rpm), "{rpm}");
+    let q = num(&free["trim"]["net_torque_nm"]);
+    assert!(q.abs() < 1e-6 * q380.abs().max(1.0), "free trim ⟨Q⟩ = {q}");
+    assert!(num(&free["equilibrium"]["torque_slope_nm_s_rad"]) < 0.0);
+    for key in [
+        "a0_deg",
+        "b1_deg",
+        "flap_0_deg",
+        "flap_180_deg",
+        "c_q",
+        "lambda",
+    ] {
+        assert!(free["trim"][key].is_number(), "{key}");
+    }
+
+    // The fixed trim at the free trim's rotor speed is the same periodic state.
+    let again = trim_json(
+        &config,
+        &tmp.path().join("again"),
+        &["--rpm", &rpm.to_string()],
+    );
+    let (a, b) = (&again["trim"], &free["trim"]);
+    assert!(
+        num(&a["net_torque_nm"]).abs() < 1e-6,
+        "{}",
+        a["net_torque_nm"]
+    );
+    for key in ["c_t", "mu", "a0_deg", "a1_deg", "b1_deg"] {
+        let (x, y) = (num(&a[key]), num(&b[key]));
+        assert!((x - y).abs() <= 1e-7 * y.abs(), "{key}: {x} vs {y}");
+    }
+
+    // config.resolved.toml reproduces the trim byte for byte.
+    let resolved = fs::read_to_string(tmp.path().join("fixed/config.resolved.toml")).unwrap();
+    assert!(resolved.contains("[equilibria]") && !resolved.contains("duration_s"));
+    let moved = tmp.path().join("moved");
+    fs::create_dir_all(&moved).unwrap();
+    let rerun = write(&moved, "again.toml", &resolved);
+    trim_json(&rerun, &moved.join("out"), &["--rpm", "380"]);
+    assert_eq!(
+        fs::read(tmp.path().join("fixed/trim.json")).unwrap(),
+        fs::read(moved.join("out/trim.json")).unwrap()
+    );
+}
+
+#[test]
+fn inverse_trim_fed_back_reproduces_the_rotor_speed() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "steady.toml", STEADY);
+    for (input, key) in [
+        ("shaft-angle", "shaft_angle_deg"),
+        ("airspeed", "airspeed_m_s"),
+    ] {
+        let json = trim_json(
+            &config,
+            &tmp.path().join(input),
+            &["--target-rpm", "370", "--solve-for", input],
+        );
+        assert_eq!(json["mode"], "inverse");
+        assert_eq!(json["solved"]["key"], format!("maneuver.{key}"));
+        let value = num(&json["solved"]["value"]);
+        assert_eq!(num(&json["inputs"][key]), value);
+        assert!((num(&json["trim"]["rotor_speed_rpm"]) - 370.0).abs() < 1e-9);
+        // The solved input as a fixed input: the free trim lands on 370 rpm.
+        let old = match key {
+            "shaft_angle_deg" => "shaft_angle_deg = 4.0",
+            _ => "airspeed_m_s = 36.48",
+        };
+        let fed = write(
+            tmp.path(),
+            &format!("{input}.toml"),
+            &STEADY.replace(old, &format!("{key} = {value:?}")),
+        );
+        let free = trim_json(&fed, &tmp.path().join(format!("{input}_free")), &[]);
+        let rpm = num(&free["trim"]["rotor_speed_rpm"]);
+        assert!((rpm - 370.0).abs() < 1e-6, "{input} = {value}: {rpm} rpm");
+    }
+}
+
+#[test]
+fn no_equilibrium_is_a_numerical_failure_with_the_torques() {
+    let tmp = TempDir::new().unwrap();
+    // Between 400 and 430 rpm the rotor is braked everywhere: no autorotation.
+    let config = write(
+        tmp.path(),
+        "braked.toml",
+        &STEADY.replace("min_rotor_speed_rpm = 330.0", "min_rotor_speed_rpm = 400.0"),
+    );
+    let o = autorotor(&["trim", path_str(&config)]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains("no stable autorotation") && err.contains("N·m"),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"));
+    let o = autorotor(&[
+        "trim",
+        path_str(&config),
+        "--target-rpm",
+        "380",
+        "--solve-for",
+        "collective",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("N·m"), "{}", stderr(&o));
+}
+
+/// Column names carry a unit, or are dimensionless, flags or text.
+fn assert_steady_header(header: &str) {
+    const OTHER: [&str; 10] = [
+        "converged",
+        "error",
+        "lift_to_drag",
+        "iterations",
+        "equilibria",
+        "stable_equilibria",
+        "release_outcome",
+        "c_t",
+        "c_h",
+        "lambda",
+    ];
+    for col in header.trim().split(',') {
+        let ok = OTHER.contains(&col)
+            || ["c_q", "mu", "c_t"].contains(&col)
+            || ["_rpm", "_rad_s", "_nm", "_n", "_deg", "_m_s"]
+                .iter()
+                .any(|s| col.ends_with(s));
+        assert!(ok, "column `{col}` has no unit suffix");
+    }
+}
+
+#[test]
+fn torque_curve_writes_a_clean_csv_and_the_equilibria() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "steady.toml", STEADY);
+    let out = tmp.path().join("curve");
+    let o = autorotor(&["torque-curve", path_str(&config), "--out", path_str(&out)]);
+    assert_ok(&o);
+    assert!(stdout(&o).contains("stable"), "{}", stdout(&o));
+    let csv = fs::read_to_string(out.join("torque_curve.csv")).unwrap();
+    assert_no_nan_or_inf(&csv, "torque_curve.csv");
+    let header = csv.lines().next().unwrap();
+    assert!(header.starts_with("rotor_speed_rpm,rotor_speed_rad_s,net_torque_nm"));
+    assert_steady_header(header);
+    assert_eq!(csv.lines().count(), 1 + 5);
+    let columns = header.split(',').count();
+    let mut signs = Vec::new();
+    for line in csv.lines().skip(1) {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), columns, "{line}");
+        assert_eq!(cells[columns - 2], "true", "{line}");
+        signs.push(cells[2].parse::<f64>().unwrap() > 0.0);
+    }
+    assert_eq!(signs.first(), Some(&true));
+    assert_eq!(signs.last(), Some(&false));
+
+    let json = json_file(&out.join("equilibria.json"));
+    let eqs = json["equilibria"].as_array().unwrap();
+    let stable: Vec<_> = eqs.iter().filter(|e| e["stability"] == "stable").collect();
+    assert_eq!(stable.len(), 1, "{eqs:?}");
+    assert_eq!(stable[0]["crossing"], "root");
+    assert!(num(&stable[0]["trim"]["net_torque_nm"]).abs() < 1e-3);
+    assert_eq!(json["hump_speed_rpm"], serde_json::Value::Null);
+    assert_eq!(json["release"]["outcome"], "settles");
+    assert_eq!(
+        num(&json["release"]["settles_at_rpm"]),
+        num(&stable[0]["rotor_speed_rpm"])
+    );
+    assert_eq!(json["scan"]["converged_points"], 5);
+    assert!(out.join("config.resolved.toml").is_file());
+}
+
+#[test]
+fn hump_command_reports_the_hump_speed_of_the_6ft_rotor() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "six.toml", SIX_FT);
+    let out = tmp.path().join("hump");
+    let o = autorotor(&["hump", path_str(&config), "--out", path_str(&out)]);
+    assert_ok(&o);
+    let text = stdout(&o);
+    assert!(text.contains("hump speed"), "{text}");
+    let json = json_file(&out.join("hump.json"));
+    let hump = num(&json["hump_speed_rpm"]);
+    let stable = json["stable_equilibria"].as_array().unwrap();
+    assert!(!stable.is_empty());
+    let autorotation = num(&stable[stable.len() - 1]["rotor_speed_rpm"]);
+    assert_eq!(json["hump_speed"]["stability"], "unstable");
+    // Released at 76 rad/s (Fig. 11) the rotor slows to the stable autorotation.
+    let release_rpm = 76.0 * 30.0 / std::f64::consts::PI;
+    assert!(
+        hump < autorotation && autorotation < release_rpm,
+        "{hump} {autorotation}"
+    );
+    assert_eq!(json["release"]["outcome"], "settles");
+
+    // The 30 ft rotor has no hump speed in 330–430 rpm: a normal answer.
+    let steady = write(tmp.path(), "steady.toml", STEADY);
+    let o = autorotor(&["hump", path_str(&steady)]);
+    assert_ok(&o);
+    assert!(stdout(&o).contains("no hump speed"), "{}", stdout(&o));
+}
+
+/// `sweep CONFIG ARGS…`, checked to succeed.
+fn sweep(config: &Path, out: &Path, args: &[&str]) -> Output {
+    let mut all = vec!["sweep", path_str(config), "--out", path_str(out)];
+    all.extend_from_slice(args);
+    let o = autorotor(&all);
+    assert_ok(&o);
+    o
+}
+
+const SWEEP_FILES: [&str; 3] = ["sweep.csv", "sweep.json", "sweep.config.toml"];
+
+fn assert_same_files(a: &Path, b: &Path, what: &str) {
+    for f in SWEEP_FILES {
+        assert_eq!(
+            fs::read(a.join(f)).unwrap(),
+            fs::read(b.join(f)).unwrap(),
+            "{what}: {f} differs"
+        );
+    }
+}
+
+#[test]
+fn sweeps_are_deterministic_and_shards_merge_byte_for_byte() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "steady.toml", STEADY);
+    // 3 × 2 grid: shaft angle slowest, airspeed fastest.
+    let grid = [
+        "--param",
+        "maneuver.shaft_angle_deg=3:5:1",
+        "--values",
+        "maneuver.airspeed_m_s=34,38",
+        "--analysis",
+        "autorotation",
+    ];
+    let with = |extra: &[&'static str]| -> Vec<&'static str> {
+        grid.iter().chain(extra).copied().collect()
+    };
+    let one = tmp.path().join("jobs1");
+    let two = tmp.path().join("jobs2");
+    sweep(&config, &one, &with(&["--jobs", "1"]));
+    sweep(&config, &two, &with(&["--jobs", "2"]));
+    assert_same_files(&one, &two, "--jobs 1 vs 2");
+
+    let csv = fs::read_to_string(one.join("sweep.csv")).unwrap();
+    assert_no_nan_or_inf(&csv, "sweep.csv");
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 1 + 6);
+    assert!(lines[0].starts_with("maneuver.shaft_angle_deg,maneuver.airspeed_m_s,converged,"));
+    assert!(lines[0].ends_with(",error"));
+    assert!(lines[0].contains("lift_to_drag") && lines[0].contains("flap_180_deg"));
+    assert_steady_header(&lines[0].replace("maneuver.shaft_angle_deg", "shaft_angle_deg"));
+    let grid_cells: Vec<String> = lines[1..]
+        .iter()
+        .map(|l| l.split(',').take(2).collect::<Vec<_>>().join(","))
+        .collect();
+    assert_eq!(grid_cells, ["3,34", "3,38", "4,34", "4,38", "5,34", "5,38"]);
+    let columns = lines[0].split(',').count();
+    for l in &lines[1..] {
+        let cells = l.split(',').count();
+        // A failed point's error may hold quoted commas; a converged one has all columns.
+        if l.split(',').nth(2) == Some("true") {
+            assert_eq!(cells, columns, "{l}");
+        } else {
+            assert!(!l.ends_with(','), "a failed point needs its error: {l}");
+        }
+    }
+    let json = json_file(&one.join("sweep.json"));
+    assert_eq!(json["grid"]["points"], 6);
+    assert_eq!(json["rows"].as_array().unwrap().len(), 6);
+    assert_eq!(json["rows"][3]["maneuver.airspeed_m_s"], 38.0);
+
+    // Shards 1/2 and 2/2 (one in a directory of its own, one as a file) merge
+    // into exactly the unsharded files.
+    let (p1, p2) = (tmp.path().join("part1"), tmp.path().join("part2"));
+    sweep(&config, &p1, &with(&["--shard", "1/2", "--jobs", "2"]));
+    sweep(&config, &p2, &with(&["--shard", "2/2", "--jobs", "1"]));
+    let part2 = p2.join("sweep-part-2-of-2.json");
+    assert!(part2.is_file());
+    let merged = tmp.path().join("merged");
+    let o = autorotor(&[
+        "merge",
+        path_str(&p1),
+        path_str(&part2),
+        "--out",
+        path_str(&merged),
+    ]);
+    assert_ok(&o);
+    assert_same_files(&one, &merged, "merged vs unsharded");
+
+    // The written configuration reproduces the sweep from elsewhere.
+    let moved = tmp.path().join("moved");
+    fs::create_dir_all(&moved).unwrap();
+    let copy = moved.join("again.toml");
+    fs::copy(one.join("sweep.config.toml"), &copy).unwrap();
+    let rerun = moved.join("out");
+    sweep(&copy, &rerun, &with(&[]));
+    assert_same_files(&one, &rerun, "rerun from sweep.config.toml");
+
+    // Merge refuses incomplete, overlapping and mismatched parts.
+    let merge_err = |parts: &[&Path], needle: &str| {
+        let mut args = vec!["merge"];
+        args.extend(parts.iter().map(|p| path_str(p)));
+        let bad = tmp.path().join("bad_merge");
+        args.extend(["--out", path_str(&bad)]);
+        let o = autorotor(&args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{parts:?}: {err}");
+        assert!(
+            err.contains(needle),
+            "{parts:?}: stderr lacks `{needle}`:\n{err}"
+        );
+        assert!(!err.contains("panicked"), "{err}");
+    };
+    merge_err(&[&p1], "incomplete");
+    let dup = tmp.path().join("dup");
+    fs::create_dir_all(&dup).unwrap();
+    fs::copy(
+        p1.join("sweep-part-1-of-2.json"),
+        dup.join("sweep-part-1-of-2.json"),
+    )
+    .unwrap();
+    merge_err(&[&p1, &dup, &part2], "overlap");
+    // Shard 2/2 of another grid (a single point, so an empty part).
+    let other = tmp.path().join("other");
+    sweep(
+        &config,
+        &other,
+        &[
+            "--values",
+            "maneuver.shaft_angle_deg=4",
+            "--analysis",
+            "autorotation",
+            "--shard",
+            "2/2",
+        ],
+    );
+    merge_err(&[&p1, &other], "different sweeps");
+    let junk = write(tmp.path(), "sweep-part-9-of-9.json", "{\"rows\": []}");
+    merge_err(&[&junk], "not a sweep part file");
+    let edited = tmp.path().join("edited");
+    fs::create_dir_all(&edited).unwrap();
+    let text = fs::read_to_string(&part2).unwrap().replace("36.48", "36.5");
+    write(&edited, "sweep-part-2-of-2.json", &text);
+    merge_err(&[&p1, &edited], "edited");
+}
+
+#[test]
+fn equilibria_sweep_over_an_integer_key() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "steady.toml", STEADY);
+    let out = tmp.path().join("eq");
+    sweep(
+        &config,
+        &out,
+        &[
+            "--values",
+            "numerics.lift_points=8,10",
+            "--analysis",
+            "equilibria",
+            "--quiet",
+        ],
+    );
+    let csv = fs::read_to_string(out.join("sweep.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    for col in ["hump_speed_rpm", "stable_equilibria", "release_outcome"] {
+        assert!(header.contains(col), "{header}");
+    }
+    for line in csv.lines().skip(1) {
+        assert!(line.contains(",true,"), "{line}");
+        assert!(line.contains(",settles,"), "{line}");
+    }
+    let json = json_file(&out.join("sweep.json"));
+    assert_eq!(json["rows"][1]["numerics.lift_points"], 10.0);
+    assert_eq!(json["rows"][0]["stable_equilibria"], 1);
+
+    // Axes keep their command-line order, whichever flag gives them.
+    let ordered = tmp.path().join("ordered");
+    sweep(
+        &config,
+        &ordered,
+        &[
+            "--values",
+            "maneuver.airspeed_m_s=36.48",
+            "--param",
+            "maneuver.shaft_angle_deg=4:4:1",
+            "--analysis",
+            "trim",
+        ],
+    );
+    let csv = fs::read_to_string(ordered.join("sweep.csv")).unwrap();
+    assert!(
+        csv.starts_with("maneuver.airspeed_m_s,maneuver.shaft_angle_deg,converged,"),
+        "{csv}"
+    );
+    assert!(
+        csv.lines().nth(1).unwrap().starts_with("36.48,4,true,380,"),
+        "{csv}"
+    );
+}
+
+#[test]
+fn bad_flags_and_grid_values_are_input_errors() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "steady.toml", STEADY);
+    let c = path_str(&config);
+    let out = tmp.path().join("out");
+    let o = path_str(&out);
+    let absent = tmp.path().join("absent.toml");
+    let sweep_with = |axis: &'static str, value: &'static str| -> Vec<&str> {
+        vec!["sweep", c, axis, value, "--analysis", "trim", "--out", o]
+    };
+    let mut cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            sweep_with("--param", "maneuver.shaft_angle_deg=1:2:0"),
+            "--param",
+        ),
+        (
+            sweep_with("--param", "maneuver.shaft_angle_deg=3:1:1"),
+            "--param",
+        ),
+        (
+            sweep_with("--param", "maneuver.shaft_angle_deg=1:2"),
+            "--param",
+        ),
+        (
+            sweep_with("--param", "maneuver.shaft_angel_deg=1:2:1"),
+            "maneuver.shaft_angle_deg",
+        ),
+        (sweep_with("--param", "model.inflow=1:2:1"), "--param"),
+        (sweep_with("--values", "airfoil.cd0=0.01,x"), "--values"),
+        (
+            sweep_with("--values", "maneuver.shaft_angle_deg=4,95"),
+            "grid point 1",
+        ),
+        (sweep_with("--values", "rotor.blades=2.5"), "rotor.blades"),
+        (
+            vec!["sweep", c, "--analysis", "trim", "--out", o],
+            "--param",
+        ),
+        (
+            vec![
+                "sweep",
+                c,
+                "--values",
+                "airfoil.cd0=0.01",
+                "--analysis",
+                "nope",
+                "--out",
+                o,
+            ],
+            "--analysis",
+        ),
+        (
+            vec![
+                "sweep",
+                c,
+                "--values",
+                "airfoil.cd0=0.01",
+                "--values",
+                "airfoil.cd0=0.02",
+                "--analysis",
+                "trim",
+                "--out",
+                o,
+            ],
+            "airfoil.cd0",
+        ),
+        (
+            vec![
+                "sweep",
+                c,
+                "--values",
+                "airfoil.cd0=0.01",
+                "--analysis",
+                "trim",
+                "--out",
+                o,
+                "--shard",
+                "3/2",
+            ],
+            "--shard",
+        ),
+        (
+            vec![
+                "sweep",
+                c,
+                "--values",
+                "airfoil.cd0=0.01",
+                "--analysis",
+                "trim",
+                "--out",
+                o,
+                "--shard",
+                "0/2",
+            ],
+            "--shard",
+        ),
+        (
+            vec![
+                "sweep",
+                c,
+                "--values",
+                "airfoil.cd0=0.01",
+                "--analysis",
+                "trim",
+                "--out",
+                o,
+                "--shard",
+                "1",
+            ],
+            "--shard",
+        ),
+        (
+            vec![
+                "sweep",
+                c,
+                "--values",
+                "airfoil.cd0=0.01",
+                "--analysis",
+                "trim",
+                "--out",
+                o,
+                "--jobs",
+                "0",
+            ],
+            "--jobs",
+        ),
+        (vec!["trim", c, "--rpm", "0"], "--rpm"),
+        (vec!["trim", c, "--rpm", "fast"], "--rpm"),
+        (vec!["trim", c, "--target-rpm", "370"], "--solve-for"),
+        (vec!["trim", c, "--solve-for", "airspeed"], "--target-rpm"),
+        (
+            vec!["trim", c, "--target-rpm", "370", "--solve-for", "pitch"],
+            "--solve-for",
+        ),
+        (
+            vec![
+                "trim",
+                c,
+                "--target-rpm",
+                "370",
+                "--solve-for",
+                "airspeed",
+                "--range",
+                "9:1",
+            ],
+            "--range",
+        ),
+        (
+            vec![
+                "trim",
+                c,
+                "--target-rpm",
+                "370",
+                "--solve-for",
+                "shaft-angle",
+                "--range",
+                "-100:10",
+            ],
+            "--range",
+        ),
+        (
+            vec![
+                "trim",
+                c,
+                "--rpm",
+                "380",
+                "--target-rpm",
+                "370",
+                "--solve-for",
+                "airspeed",
+            ],
+            "--rpm",
+        ),
+        (vec!["hump", c, "--range", "0:10"], "--min-shaft-angle"),
+        (vec!["torque-curve", c], "--out"),
+        (vec!["merge", "--out", o], "PART"),
+        (vec!["trim", path_str(&absent)], "absent.toml"),
+    ];
+    // Bad [equilibria] values, reported with key and line.
+    let few = write(
+        tmp.path(),
+        "few.toml",
+        &STEADY.replace("points = 5", "points = 2"),
+    );
+    let crossed = write(
+        tmp.path(),
+        "crossed.toml",
+        &STEADY.replace("max_rotor_speed_rpm = 430.0", "max_rotor_speed_rpm = 300.0"),
+    );
+    cases.push((vec!["trim", path_str(&few)], "equilibria.points (line"));
+    cases.push((
+        vec!["torque-curve", path_str(&crossed), "--out", o],
+        "equilibria.max_rotor_speed_rpm (line",
+    ));
+    for (args, needle) in cases {
+        let out = autorotor(&args);
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: exit code\n{err}");
+        assert!(
+            err.contains(needle),
+            "{args:?}: stderr lacks `{needle}`:\n{err}"
+        );
+        assert!(!err.contains("panicked"), "{args:?}: panic\n{err}");
+        if std::env::var_os("SHOW_ERRORS").is_some() {
+            eprintln!("=== {args:?}\n{err}");
+        }
+    }
+    // simulate still needs the duration the steady commands do without.
+    let o = simulate(&config, &out);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("maneuver.duration_s"), "{}", stderr(&o));
+}
+
+#[test]
+fn minimum_shaft_angle_answers_the_table_3_question() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "steady.toml", STEADY);
+    let mut angles = Vec::new();
+    for criterion in ["release", "exists"] {
+        let out = tmp.path().join(criterion);
+        let o = autorotor(&[
+            "hump",
+            path_str(&config),
+            "--min-shaft-angle",
+            "--range",
+            "2:6",
+            "--criterion",
+            criterion,
+            "--out",
+            path_str(&out),
+        ]);
+        assert_ok(&o);
+        assert!(stdout(&o).contains("minimum shaft angle"), "{}", stdout(&o));
+        let json = json_file(&out.join("hump.json"));
+        assert_eq!(json["search"]["criterion"], criterion);
+        let angle = num(&json["minimum_shaft_angle_deg"]);
+        assert!(angle > 2.0 && angle < 6.0, "{criterion}: {angle}");
+        let eq = &json["equilibrium"];
+        assert_eq!(eq["stability"], "stable");
+        let rpm = num(&eq["rotor_speed_rpm"]);
+        assert!((330.0..=430.0).contains(&rpm), "{rpm}");
+        assert!(num(&eq["trim"]["mu"]) > 0.1);
+        angles.push(angle);
+    }
+    // Existence needs no release from above the hump: it is the weaker demand.
+    assert!(angles[1] <= angles[0] + 0.01, "{angles:?}");
+    // Nowhere in 0°–1° does a released rotor autorotate: exit code 1.
+    let o = autorotor(&[
+        "hump",
+        path_str(&config),
+        "--min-shaft-angle",
+        "--range",
+        "0:1",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("no shaft angle"), "{}", stderr(&o));
+}
+
+#[test]
+fn shipped_steady_example_trims() {
+    let config = Path::new(ROOT).join("examples/autorotation.toml");
+    let tmp = TempDir::new().unwrap();
+    let json = trim_json(&config, &tmp.path().join("t"), &["--rpm", "380"]);
+    assert_eq!(json["preset"], "prototype-30ft");
+    // equations.md §12: C_T ≈ 0.0047, μ ≈ 0.20 near 380 rpm.
+    let (ct, mu) = (num(&json["trim"]["c_t"]), num(&json["trim"]["mu"]));
+    assert!(
+        (0.0045..0.0050).contains(&ct) && (0.19..0.21).contains(&mu),
+        "{ct} {mu}"
+    );
+    // Fig. 13's pitch dip starts at 4°: its steady inputs are those of the
+    // steady example, so the trims are the same.
+    let fig13 = Path::new(ROOT).join("examples/fig13.toml");
+    let dip = trim_json(&fig13, &tmp.path().join("fig13"), &["--rpm", "380"]);
+    assert_eq!(dip["inputs"], json["inputs"]);
+    assert_eq!(dip["trim"], json["trim"]);
 }

@@ -14,6 +14,7 @@ use autorotor_core::dynamics::{
 };
 use autorotor_core::inflow::InflowModel;
 use autorotor_core::rotor::{self, FlapStops, Rotor};
+use autorotor_core::schedule::Schedule;
 use autorotor_core::simulate::{InitialConditions, SimulationSpec};
 use autorotor_core::units::{deg_to_rad, rpm_to_rad_s, G0_M_S2};
 use miette::NamedSource;
@@ -92,8 +93,9 @@ pub fn core_rotor(res: &Resolved) -> Rotor {
     }
 }
 
-/// Build the core types; `src` locates errors from airfoil files.
-pub fn build(res: &Resolved, src: &ConfigSource) -> Result<RunSetup, ConfigError> {
+/// The core model of a resolved configuration; `src` locates errors from
+/// airfoil files.
+pub fn model(res: &Resolved, src: &ConfigSource) -> Result<RotorModel, ConfigError> {
     let rotor = core_rotor(res);
     let aero = match &res.airfoil {
         AirfoilCfg::Parametric(p) => AeroModel::Section(Section::Parametric(ParametricAirfoil {
@@ -152,15 +154,49 @@ pub fn build(res: &Resolved, src: &ConfigSource) -> Result<RunSetup, ConfigError
         gravity_m_s2: if m.gravity { G0_M_S2 } else { 0.0 },
     };
     let n = &res.numerics;
-    let model = RotorModel::new(rotor, aero, atmosphere, options)
-        .with_quadrature(n.lift_points, n.tip_points);
+    Ok(RotorModel::new(rotor, aero, atmosphere, options)
+        .with_quadrature(n.lift_points, n.tip_points))
+}
 
+/// The manoeuvre of a resolved configuration in SI units.
+pub fn maneuver(res: &Resolved) -> Maneuver {
     let mv = &res.maneuver;
-    let maneuver = Maneuver {
+    Maneuver {
         shaft_angle_rad: mv.shaft_angle_deg.clone().scaled(RAD_PER_DEG),
         airspeed_m_s: mv.airspeed_m_s.clone(),
         collective_rad: mv.collective_deg.clone().scaled(RAD_PER_DEG),
         external_torque_nm: mv.external_torque_nm.clone(),
+    }
+}
+
+/// The steady inputs of the trim and equilibrium commands: each manoeuvre
+/// schedule's value at t = 0, held constant (no shaft rate).
+pub fn steady_maneuver(res: &Resolved) -> Maneuver {
+    let mv = &res.maneuver;
+    let at_zero = |s: &Schedule| Schedule::Constant(s.initial());
+    Maneuver {
+        shaft_angle_rad: at_zero(&mv.shaft_angle_deg).scaled(RAD_PER_DEG),
+        airspeed_m_s: at_zero(&mv.airspeed_m_s),
+        collective_rad: at_zero(&mv.collective_deg).scaled(RAD_PER_DEG),
+        external_torque_nm: at_zero(&mv.external_torque_nm),
+    }
+}
+
+/// Build the core types of a simulation; `src` locates errors.
+pub fn build(res: &Resolved, src: &ConfigSource) -> Result<RunSetup, ConfigError> {
+    let model = model(res, src)?;
+    let maneuver = maneuver(res);
+    let n = &res.numerics;
+    let mv = &res.maneuver;
+    let Some(duration_s) = mv.duration_s else {
+        return Err(ConfigError::at(
+            src,
+            src.header_span("maneuver").or(Some(0..0)),
+            "maneuver.duration_s",
+            "missing key: the simulated time must be given (`autorotor simulate` needs it)",
+            "add `duration_s = …` here",
+        )
+        .with_help(crate::config::schema::describe("maneuver.duration_s")));
     };
 
     let i = &res.initial;
@@ -173,7 +209,7 @@ pub fn build(res: &Resolved, src: &ConfigSource) -> Result<RunSetup, ConfigError
         induced_velocity_m_s: i.induced_velocity_m_s,
     };
     let spec = SimulationSpec {
-        duration_s: mv.duration_s,
+        duration_s,
         step_rad: deg_to_rad(n.step_deg),
         min_rotor_speed_rad_s: rpm_to_rad_s(n.min_rotor_speed_rpm),
         max_step_s: n.max_step_s,

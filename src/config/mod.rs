@@ -19,31 +19,72 @@ use crate::source::{ConfigSource, SyntaxError};
 
 pub use resolved::Resolved;
 
+/// What the configuration is read for: it decides which keys are required.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Purpose {
+    /// `simulate`: `maneuver.duration_s` is required.
+    Simulate,
+    /// The steady commands (`trim`, `torque-curve`, `hump`, `sweep`): the
+    /// duration is optional and the `[equilibria]` defaults must exist.
+    Steady,
+}
+
 /// A configuration file, parsed and resolved.
 pub struct Loaded {
     pub src: ConfigSource,
     pub resolved: Resolved,
 }
 
-/// Read, parse and resolve the configuration at `path`.
-pub fn load(path: &Path) -> Result<Loaded, AppError> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
+/// Read a configuration file's text.
+pub fn read(path: &Path) -> Result<String, AppError> {
+    std::fs::read_to_string(path).map_err(|e| {
         AppError::io(
             format!("cannot read the configuration file {}", path.display()),
             e,
         )
-    })?;
-    let (src, syntax) = ConfigSource::new(path.display().to_string(), text);
-    if let Some(e) = syntax {
-        return Err(syntax_error(&src, &e).into());
-    }
-    let raw: raw::RawConfig = toml::from_str(&src.text).map_err(|e| toml_error(&src, &e))?;
-    let base_dir = match path.parent() {
+    })
+}
+
+/// The directory relative airfoil paths of the file at `path` are taken from.
+pub fn base_dir(path: &Path) -> &Path {
+    match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
-    };
-    let resolved = resolve::resolve(&src, &raw, base_dir)?;
+    }
+}
+
+/// Read, parse and resolve the configuration at `path`.
+pub fn load(path: &Path, purpose: Purpose) -> Result<Loaded, AppError> {
+    let text = read(path)?;
+    Ok(load_text(
+        path.display().to_string(),
+        text,
+        base_dir(path),
+        purpose,
+    )?)
+}
+
+/// Parse and resolve a configuration text named `name` (for messages).
+pub fn load_text(
+    name: String,
+    text: String,
+    base_dir: &Path,
+    purpose: Purpose,
+) -> Result<Loaded, ConfigError> {
+    let (src, syntax) = ConfigSource::new(name, text);
+    if let Some(e) = syntax {
+        return Err(syntax_error(&src, &e));
+    }
+    let raw: raw::RawConfig = toml::from_str(&src.text).map_err(|e| toml_error(&src, &e))?;
+    let resolved = resolve::resolve(&src, &raw, base_dir, purpose)?;
     Ok(Loaded { src, resolved })
+}
+
+/// A TOML syntax error of a configuration text, as a located [`ConfigError`]
+/// (for texts parsed by other means, like `sweep`'s base document).
+pub fn syntax_error_of(name: &str, text: &str) -> Option<ConfigError> {
+    let (src, syntax) = ConfigSource::new(name, text.to_string());
+    syntax.map(|e| syntax_error(&src, &e))
 }
 
 /// The key a syntax error is probably about: the text before `=` on the
@@ -197,7 +238,7 @@ mod tests {
         }
         match toml::from_str::<raw::RawConfig>(text) {
             Err(e) => toml_error(&src, &e),
-            Ok(raw) => match resolve::resolve(&src, &raw, Path::new(".")) {
+            Ok(raw) => match resolve::resolve(&src, &raw, Path::new("."), Purpose::Simulate) {
                 Err(e) => e,
                 Ok(_) => panic!("no error for {text:?}"),
             },

@@ -27,6 +27,8 @@ pub struct RawConfig {
     pub initial: RawInitial,
     #[serde(default)]
     pub maneuver: RawManeuver,
+    #[serde(default)]
+    pub equilibria: RawEquilibria,
 }
 
 /// `[rotor]`.
@@ -202,6 +204,17 @@ impl<'de> Deserialize<'de> for PerBlade {
         }
         d.deserialize_any(V)
     }
+}
+
+/// `[equilibria]`: the rotor-speed range and release speed of the steady
+/// analyses (`trim`, `torque-curve`, `hump`, `sweep`).
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawEquilibria {
+    pub min_rotor_speed_rpm: Option<f64>,
+    pub max_rotor_speed_rpm: Option<f64>,
+    pub points: Option<i64>,
+    pub release_rotor_speed_rpm: Option<f64>,
 }
 
 /// `[maneuver]`.

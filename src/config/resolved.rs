@@ -24,6 +24,9 @@ pub struct Resolved {
     pub numerics: NumericsCfg,
     pub initial: InitialCfg,
     pub maneuver: ManeuverCfg,
+    /// `None` only for a simulation whose defaults cannot be derived (a
+    /// stopped initial rotor) and whose file has no `[equilibria]` keys.
+    pub equilibria: Option<EquilibriaCfg>,
 }
 
 /// `[rotor]`, SI lengths and inertias, degrees for angles.
@@ -153,11 +156,22 @@ pub struct InitialCfg {
 /// `[maneuver]`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ManeuverCfg {
-    pub duration_s: f64,
+    /// Required by `simulate` only.
+    pub duration_s: Option<f64>,
     pub shaft_angle_deg: Schedule,
     pub airspeed_m_s: Schedule,
     pub collective_deg: Schedule,
     pub external_torque_nm: Schedule,
+}
+
+/// `[equilibria]`: rotor-speed range, scan points and release speed of the
+/// steady analyses.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EquilibriaCfg {
+    pub min_rotor_speed_rpm: f64,
+    pub max_rotor_speed_rpm: f64,
+    pub points: usize,
+    pub release_rotor_speed_rpm: f64,
 }
 
 /// TOML text of the enums (as the user writes them).
@@ -386,8 +400,8 @@ impl Resolved {
         let mut w = TomlWriter::default();
         w.comment(&format!(
             "Resolved configuration written by autorotor {}.\n\
-             Every default and preset value is explicit; `autorotor simulate` on this\n\
-             file reproduces the run that wrote it exactly.",
+             Every default and preset value is explicit; the command that wrote it\n\
+             (`autorotor simulate`, `trim`, …) reproduces its outputs exactly from this file.",
             env!("CARGO_PKG_VERSION")
         ));
         if let Some(p) = &self.preset {
@@ -445,11 +459,21 @@ impl Resolved {
 
         let mv = &self.maneuver;
         w.table("maneuver");
-        w.float("duration_s", mv.duration_s);
+        if let Some(d) = mv.duration_s {
+            w.float("duration_s", d);
+        }
         w.raw("shaft_angle_deg", &schedule(&mv.shaft_angle_deg));
         w.raw("airspeed_m_s", &schedule(&mv.airspeed_m_s));
         w.raw("collective_deg", &schedule(&mv.collective_deg));
         w.raw("external_torque_nm", &schedule(&mv.external_torque_nm));
+
+        if let Some(e) = &self.equilibria {
+            w.table("equilibria");
+            w.float("min_rotor_speed_rpm", e.min_rotor_speed_rpm);
+            w.float("max_rotor_speed_rpm", e.max_rotor_speed_rpm);
+            w.int("points", e.points);
+            w.float("release_rotor_speed_rpm", e.release_rotor_speed_rpm);
+        }
         w.out
     }
 }

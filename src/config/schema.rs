@@ -88,12 +88,66 @@ pub const KEYS: &[KeyInfo] = &[
     k("initial.flap_deg", "initial flap angle: a number (all blades) or one per blade", "deg", "> −90° and < 90°", "0"),
     k("initial.flap_rate_deg_s", "initial flap rate: a number (all blades) or one per blade", "deg/s", "|β̇| ≤ 1e6 deg/s", "0"),
     k("initial.induced_velocity_m_s", "initial induced velocity", "m/s", "|v_i| ≤ 1000 m/s", "solved from Glauert at the initial state"),
-    k("maneuver.duration_s", "simulated time after settling", "s", "> 0 and ≤ 100000 s", "required"),
+    k("maneuver.duration_s", "simulated time after settling", "s", "> 0 and ≤ 100000 s", "required by `simulate`; the steady commands (trim, torque-curve, hump, sweep) do not use it"),
     k("maneuver.shaft_angle_deg", "shaft angle of attack α_s(t), positive aft tilt", "deg", "> −90° and < 90°", "required"),
     k("maneuver.airspeed_m_s", "airspeed V(t)", "m/s", "≥ 0 and ≤ 1000 m/s", "required"),
     k("maneuver.collective_deg", "collective pitch θ0(t)", "deg", "> −90° and < 90°", "the preset's collective; required without a preset"),
     k("maneuver.external_torque_nm", "external shaft torque Q_ext(t), prerotator > 0, friction < 0", "N·m", "|Q_ext| ≤ 1e9 N·m", "0"),
+    k("equilibria.min_rotor_speed_rpm", "lowest rotor speed of the torque-curve scan and the autorotation search", "rpm", "> 0 and < equilibria.max_rotor_speed_rpm", "10 % of |initial rotor speed|"),
+    k("equilibria.max_rotor_speed_rpm", "highest rotor speed of the torque-curve scan and the autorotation search", "rpm", "> equilibria.min_rotor_speed_rpm, with tip speed ≤ 1500 m/s", "2 × |initial rotor speed|, at most the tip-speed limit"),
+    k("equilibria.points", "rotor speeds of the scan, evenly spaced from min to max", "", "an integer 3 to 2000", "40"),
+    k("equilibria.release_rotor_speed_rpm", "rotor speed at which a spun-up rotor is released (hump, minimum shaft angle)", "rpm", "> 0, with tip speed ≤ 1500 m/s", "|initial rotor speed|"),
 ];
+
+/// What kind of value a key takes (`sweep` overrides keys with numbers).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ValueKind {
+    /// A number (a schedule or per-blade key given as a number counts).
+    Number,
+    /// An integer.
+    Integer,
+    /// A string, flag, array or table.
+    Other,
+}
+
+/// Keys whose value is an integer.
+const INTEGER_KEYS: &[&str] = &[
+    "rotor.blades",
+    "numerics.lift_points",
+    "numerics.tip_points",
+    "numerics.output_every_steps",
+    "numerics.settle_revs",
+    "equilibria.points",
+];
+
+/// Keys whose value is not a number.
+const OTHER_KEYS: &[&str] = &[
+    "preset",
+    "rotor.rotation",
+    "rotor.flap_stops",
+    "airfoil.kind",
+    "airfoil.files",
+    "airfoil.files.path",
+    "airfoil.files.re",
+    "airfoil.mirror",
+    "airfoil.reverse_flow_fix",
+    "model.flap_equation",
+    "model.rotor_speed_equation",
+    "model.inflow",
+    "model.kinematics",
+    "model.gravity",
+];
+
+/// The keys that take a schedule.
+const SCHEDULES: &[&str] = &[
+    "maneuver.shaft_angle_deg",
+    "maneuver.airspeed_m_s",
+    "maneuver.collective_deg",
+    "maneuver.external_torque_nm",
+];
+
+/// Schedule sub-keys whose value is not a number.
+const OTHER_SCHEDULE_KEYS: &[&str] = &["t_s", "values", "interpolation", "dip"];
 
 /// Sub-keys of a schedule table (`maneuver.<input>.…`).
 #[rustfmt::skip]
@@ -144,6 +198,33 @@ pub fn info(path: &str) -> Option<KeyInfo> {
         out.range = if sub == "values" { parent.range } else { "" };
     }
     Some(out)
+}
+
+/// The kind of value of a key written without array indices; `None` for a
+/// key that does not exist.
+pub fn value_kind(path: &str) -> Option<ValueKind> {
+    if path.contains(['[', ']']) {
+        return None;
+    }
+    let found = info(path)?;
+    if INTEGER_KEYS.contains(&path) {
+        return Some(ValueKind::Integer);
+    }
+    let schedule_sub = !KEYS.iter().any(|k| k.path == path);
+    if schedule_sub && !SCHEDULES.iter().any(|s| path.starts_with(&format!("{s}."))) {
+        return None;
+    }
+    if OTHER_KEYS.contains(&path) || (schedule_sub && OTHER_SCHEDULE_KEYS.contains(&found.path)) {
+        return Some(ValueKind::Other);
+    }
+    Some(ValueKind::Number)
+}
+
+/// Every key that takes a number (for messages).
+pub fn numeric_keys() -> impl Iterator<Item = &'static str> {
+    KEYS.iter()
+        .map(|k| k.path)
+        .filter(|p| value_kind(p).is_some_and(|v| v != ValueKind::Other))
 }
 
 /// "rotor radius R, in m; valid: > 0 and < 100 m" (or a plain note for keys
@@ -232,5 +313,28 @@ mod tests {
         );
         assert_eq!(closest("zzz", ["radius_m"]), None);
         assert_eq!(paths_ending_with("radius_m"), vec!["rotor.radius_m"]);
+    }
+
+    #[test]
+    fn value_kinds() {
+        for p in INTEGER_KEYS.iter().chain(OTHER_KEYS) {
+            assert!(KEYS.iter().any(|k| k.path == *p), "{p} is not a key");
+        }
+        assert_eq!(value_kind("rotor.radius_m"), Some(ValueKind::Number));
+        assert_eq!(value_kind("rotor.blades"), Some(ValueKind::Integer));
+        assert_eq!(value_kind("model.inflow"), Some(ValueKind::Other));
+        assert_eq!(
+            value_kind("maneuver.shaft_angle_deg.dip.depth"),
+            Some(ValueKind::Number)
+        );
+        assert_eq!(
+            value_kind("maneuver.shaft_angle_deg.t_s"),
+            Some(ValueKind::Other)
+        );
+        assert_eq!(value_kind("initial.flap_deg[1]"), None);
+        assert_eq!(value_kind("rotor.nope"), None);
+        assert_eq!(value_kind("maneuver.duration_s.dip.base"), None);
+        assert!(numeric_keys().any(|k| k == "equilibria.points"));
+        assert!(!numeric_keys().any(|k| k == "preset"));
     }
 }

@@ -146,7 +146,7 @@ impl Resolver<'_> {
             "≥ 0.001° and ≤ 10°",
         )?;
         let omega0 = initial.rotor_speed.rad_s();
-        let spec = SimulationSpec::for_rotor_speed(maneuver.duration_s, omega0);
+        let spec = SimulationSpec::for_rotor_speed(maneuver.duration_s.unwrap_or(0.0), omega0);
         let min_rotor_speed_rpm = n
             .min_rotor_speed_rpm
             .unwrap_or_else(|| user_units(spec.min_rotor_speed_rad_s, rad_s_to_rpm, rpm_to_rad_s));

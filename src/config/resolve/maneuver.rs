@@ -5,6 +5,7 @@ use autorotor_core::units::{deg_to_rad, rad_to_deg};
 
 use crate::config::raw::{Interpolation, RawSchedule, RawShape};
 use crate::config::resolved::ManeuverCfg;
+use crate::config::Purpose;
 use crate::error::ConfigError;
 use crate::format::user_units;
 
@@ -13,15 +14,23 @@ use super::{unit_of, with_unit, Res, Resolver};
 impl Resolver<'_> {
     pub(super) fn maneuver(&self) -> Res<ManeuverCfg> {
         let m = &self.raw.maneuver;
-        let duration_s = m.duration_s.ok_or_else(|| {
-            self.missing("maneuver.duration_s", "the simulated time must be given")
-        })?;
-        self.check(
-            "maneuver.duration_s",
-            duration_s,
-            duration_s > 0.0 && duration_s <= 1e5,
-            "> 0 and ≤ 100000 s",
-        )?;
+        let duration_s = match (m.duration_s, self.purpose) {
+            (None, Purpose::Simulate) => {
+                return Err(self.missing(
+                    "maneuver.duration_s",
+                    "the simulated time must be given (`autorotor simulate` needs it)",
+                ))
+            }
+            (d, _) => d,
+        };
+        if let Some(d) = duration_s {
+            self.check(
+                "maneuver.duration_s",
+                d,
+                d > 0.0 && d <= 1e5,
+                "> 0 and ≤ 100000 s",
+            )?;
+        }
         let angle_ok = |v: f64| v > -90.0 && v < 90.0;
         let shaft = m.shaft_angle_deg.as_ref().ok_or_else(|| {
             self.missing("maneuver.shaft_angle_deg", "the shaft angle must be given")

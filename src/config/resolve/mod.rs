@@ -6,10 +6,15 @@
 //! One submodule per part of the file: [`rotor`] (geometry, mass, stops),
 //! [`airfoil`], [`environment`] (atmosphere and model options),
 //! [`maneuver`] (duration and schedules), [`initial`] (initial state and
-//! numerics).
+//! numerics), [`equilibria`] (the steady analyses' rotor-speed range).
+//!
+//! The [`Purpose`] decides what is required: `maneuver.duration_s` only for a
+//! simulation, the `[equilibria]` defaults (from the initial rotor speed)
+//! only for the steady commands.
 
 mod airfoil;
 mod environment;
+mod equilibria;
 mod initial;
 mod maneuver;
 mod rotor;
@@ -25,6 +30,7 @@ use autorotor_core::units::{deg_to_rad, rad_to_deg};
 use super::raw::{RawConfig, Rotation};
 use super::resolved::{ParametricCfg, Resolved, RotorCfg, StopsCfg};
 use super::schema::{self, describe};
+use super::Purpose;
 use crate::error::ConfigError;
 use crate::format::{csv_num, user_units};
 use crate::source::ConfigSource;
@@ -115,17 +121,24 @@ struct Resolver<'a> {
     preset: Option<Preset>,
     preset_rotor: Option<RotorCfg>,
     base_dir: &'a Path,
+    purpose: Purpose,
 }
 
-/// Resolve a parsed configuration. Relative airfoil paths are taken from
-/// `base_dir` (the config file's directory).
-pub fn resolve(src: &ConfigSource, raw: &RawConfig, base_dir: &Path) -> Res<Resolved> {
+/// Resolve a parsed configuration for `purpose`. Relative airfoil paths are
+/// taken from `base_dir` (the config file's directory).
+pub fn resolve(
+    src: &ConfigSource,
+    raw: &RawConfig,
+    base_dir: &Path,
+    purpose: Purpose,
+) -> Res<Resolved> {
     let mut r = Resolver {
         src,
         raw,
         preset: None,
         preset_rotor: None,
         base_dir,
+        purpose,
     };
     r.preset = r.preset()?;
     r.preset_rotor = r.preset.as_ref().map(rotor_cfg_from_preset);
@@ -137,6 +150,7 @@ pub fn resolve(src: &ConfigSource, raw: &RawConfig, base_dir: &Path) -> Res<Reso
     let initial = r.initial(&rotor)?;
     let numerics = r.numerics(&maneuver, &initial)?;
     rotor.stops = r.stops(&rotor, &initial, &numerics)?;
+    let equilibria = r.equilibria(&rotor, &initial)?;
     Ok(Resolved {
         preset: r.preset.as_ref().map(|p| p.name.to_string()),
         rotor,
@@ -146,6 +160,7 @@ pub fn resolve(src: &ConfigSource, raw: &RawConfig, base_dir: &Path) -> Res<Reso
         numerics,
         initial,
         maneuver,
+        equilibria,
     })
 }
 

@@ -1,0 +1,90 @@
+//! The steady commands: `trim` ([`trim`]), `torque-curve` and `hump`
+//! ([`curve`]). Each reads the configuration for the steady purpose, prints a
+//! readable report and, with `--out DIR`, writes its JSON/CSV files and
+//! `config.resolved.toml` (running the same command on that file reproduces
+//! the files byte for byte).
+
+pub mod curve;
+pub mod trim;
+
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use crate::config::Resolved;
+use crate::error::AppError;
+use crate::files;
+use crate::run::RESOLVED_TOML;
+use crate::steady::{Scan, SteadyInputs};
+
+/// Open an output directory: create it, remove the stale `outputs` of an
+/// earlier run, and write `config.resolved.toml` (first, so it is there even
+/// when the analysis fails).
+pub fn open_out(out: &Path, res: &Resolved, outputs: &[&str]) -> Result<PathBuf, AppError> {
+    files::ensure_dir(out)?;
+    for name in outputs {
+        files::remove_stale(out, name)?;
+    }
+    files::write(out, RESOLVED_TOML, &res.to_toml())
+}
+
+/// "wrote a, b in DIR".
+pub fn wrote(paths: &[PathBuf], out: &Path) -> String {
+    format!("wrote {} in {}\n", files::names(paths), out.display())
+}
+
+/// "  steady inputs (the manoeuvre at t = 0): V = …".
+pub fn inputs_line(inputs: &SteadyInputs) -> String {
+    format!(
+        "  steady inputs (the manoeuvre at t = 0): {}\n",
+        inputs.describe()
+    )
+}
+
+/// The scan of `[equilibria]` in the JSON files.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ScanJson {
+    pub min_rotor_speed_rpm: f64,
+    pub max_rotor_speed_rpm: f64,
+    pub points: usize,
+    /// Scan points whose periodic trim converged.
+    pub converged_points: usize,
+}
+
+impl ScanJson {
+    pub fn new(scan: &Scan, converged_points: usize) -> ScanJson {
+        ScanJson {
+            min_rotor_speed_rpm: scan.min_rpm,
+            max_rotor_speed_rpm: scan.max_rpm,
+            points: scan.points,
+            converged_points,
+        }
+    }
+}
+
+/// The first fields of every steady JSON file.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Header {
+    pub autorotor_version: &'static str,
+    pub preset: Option<String>,
+    /// The steady inputs (the manoeuvre at t = 0).
+    pub inputs: SteadyInputs,
+}
+
+impl Header {
+    pub fn new(res: &Resolved, inputs: SteadyInputs) -> Header {
+        Header {
+            autorotor_version: env!("CARGO_PKG_VERSION"),
+            preset: res.preset.clone(),
+            inputs,
+        }
+    }
+}
+
+/// An [`AppError::Unsolved`] (exit code 1).
+pub fn unsolved(message: impl Into<String>, help: impl Into<String>) -> AppError {
+    AppError::Unsolved {
+        message: message.into(),
+        help: help.into(),
+    }
+}

@@ -1,0 +1,375 @@
+//! `autorotor trim`: a periodic trim at a fixed rotor speed (`--rpm`), the
+//! free autorotation trim (the fastest stable equilibrium in the
+//! `[equilibria]` range), or an inverse trim (`--target-rpm R --solve-for
+//! INPUT`: the value of one input at which the rotor autorotates at R).
+
+use autorotor_core::equilibria::{
+    autorotation_trim, solve_input_for_rotor_speed, Equilibrium, InverseTrim, TrimInput,
+};
+use autorotor_core::trim::Trimmer;
+use autorotor_core::units::{deg_to_rad, rad_to_deg, rpm_to_rad_s};
+use serde::Serialize;
+
+use super::{inputs_line, open_out, unsolved, wrote, Header};
+use crate::cli::{Interval, SolveFor, TrimArgs};
+use crate::config::{self, Purpose};
+use crate::error::AppError;
+use crate::files;
+use crate::format::{csv_num, json_pretty, significant as sig};
+use crate::steady::summary::{Classification, EquilibriumJson, TrimSummary};
+use crate::steady::{self, SteadyInputs, SteadySetup};
+
+/// File name in the output directory.
+pub const TRIM_JSON: &str = "trim.json";
+
+impl SolveFor {
+    fn core(self) -> TrimInput {
+        match self {
+            SolveFor::ShaftAngle => TrimInput::ShaftAngle,
+            SolveFor::Airspeed => TrimInput::Airspeed,
+            SolveFor::Collective => TrimInput::Collective,
+        }
+    }
+
+    /// The flag value, as written on the command line.
+    pub fn flag(self) -> &'static str {
+        match self {
+            SolveFor::ShaftAngle => "shaft-angle",
+            SolveFor::Airspeed => "airspeed",
+            SolveFor::Collective => "collective",
+        }
+    }
+
+    /// The configuration key of the input (its unit in the name).
+    fn key(self) -> &'static str {
+        match self {
+            SolveFor::ShaftAngle => "shaft_angle_deg",
+            SolveFor::Airspeed => "airspeed_m_s",
+            SolveFor::Collective => "collective_deg",
+        }
+    }
+
+    fn unit(self) -> &'static str {
+        match self {
+            SolveFor::Airspeed => " m/s",
+            _ => "°",
+        }
+    }
+
+    /// The default search range, user units.
+    fn default_range(self) -> Interval {
+        let (lo, hi) = match self {
+            SolveFor::ShaftAngle => (0.0, 45.0),
+            SolveFor::Airspeed => (1.0, 100.0),
+            SolveFor::Collective => (-5.0, 15.0),
+        };
+        Interval { lo, hi }
+    }
+
+    /// Check a range (user units) against the configuration's valid values.
+    fn check_range(self, r: Interval) -> Result<(), AppError> {
+        let (ok, valid) = match self {
+            SolveFor::Airspeed => (r.lo >= 0.0 && r.hi <= 1000.0, "within 0 to 1000 m/s"),
+            _ => (
+                r.lo > -90.0 && r.hi < 90.0,
+                "within −90° to 90° (exclusive)",
+            ),
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(AppError::Usage(format!(
+                "--range {}:{}: the {} range must lie {valid}",
+                csv_num(r.lo),
+                csv_num(r.hi),
+                self.flag()
+            )))
+        }
+    }
+
+    fn to_si(self, v: f64) -> f64 {
+        match self {
+            SolveFor::Airspeed => v,
+            _ => deg_to_rad(v),
+        }
+    }
+
+    fn to_user(self, v: f64) -> f64 {
+        match self {
+            SolveFor::Airspeed => v,
+            _ => rad_to_deg(v),
+        }
+    }
+}
+
+/// The solved input of an inverse trim, in `trim.json`.
+#[derive(Serialize)]
+struct Solved {
+    /// The `--solve-for` value.
+    input: &'static str,
+    /// The configuration key the value belongs to.
+    key: String,
+    /// The solved value, in the key's unit.
+    value: f64,
+    target_rotor_speed_rpm: f64,
+    /// The search range, in the key's unit.
+    range: [f64; 2],
+}
+
+#[derive(Serialize)]
+struct TrimFile<'a> {
+    #[serde(flatten)]
+    header: Header,
+    /// "fixed-rotor-speed", "autorotation" or "inverse".
+    mode: &'static str,
+    solved: Option<Solved>,
+    /// How the equilibrium was found (autorotation and inverse trims).
+    equilibrium: Option<Classification>,
+    trim: &'a TrimSummary,
+}
+
+/// What the trim found.
+struct Found {
+    mode: &'static str,
+    /// One line describing it.
+    line: String,
+    solved: Option<Solved>,
+    equilibrium: Option<Classification>,
+    summary: TrimSummary,
+}
+
+fn equilibrium_json(e: &Equilibrium, setup: &SteadySetup) -> Result<EquilibriumJson, AppError> {
+    EquilibriumJson::new(e, &setup.model).map_err(|m| unsolved(m, NUMERICS_HELP))
+}
+
+const NUMERICS_HELP: &str = "a smaller numerics.step_deg, or other inputs, may help (exit code 1)";
+
+fn fixed(setup: &SteadySetup, rpm: f64) -> Result<Found, AppError> {
+    let mut trimmer = Trimmer::new(&setup.model, &setup.maneuver, setup.options.trim);
+    let t = trimmer.trim(rpm_to_rad_s(rpm), None).map_err(|e| {
+        unsolved(
+            format!("the periodic trim at {} rpm failed: {e}", csv_num(rpm)),
+            format!("{NUMERICS_HELP}; so may another --rpm"),
+        )
+    })?;
+    let summary = TrimSummary::new(&t, &setup.model).map_err(|m| unsolved(m, NUMERICS_HELP))?;
+    let q = summary.net_torque_nm;
+    let line = format!(
+        "  periodic trim at the fixed rotor speed {} rpm: net torque {} N·m ({})\n",
+        csv_num(rpm),
+        sig(q, 5),
+        if q > 0.0 {
+            "a released rotor would speed up"
+        } else if q < 0.0 {
+            "a released rotor would slow down"
+        } else {
+            "in equilibrium"
+        }
+    );
+    Ok(Found {
+        mode: "fixed-rotor-speed",
+        line,
+        solved: None,
+        equilibrium: None,
+        summary,
+    })
+}
+
+fn free(setup: &SteadySetup) -> Result<Found, AppError> {
+    let s = &setup.scan;
+    let e = autorotation_trim(
+        &setup.model,
+        &setup.maneuver,
+        s.min_rad_s(),
+        s.max_rad_s(),
+        s.points,
+        setup.options,
+    )
+    .map_err(|e| {
+        unsolved(
+            format!("no free autorotation trim: {e}"),
+            "widen the rotor-speed range (equilibria.min_rotor_speed_rpm, \
+             equilibria.max_rotor_speed_rpm) or add equilibria.points; `autorotor torque-curve` \
+             shows the net torque over the range (exit code 1)",
+        )
+    })?;
+    let json = equilibrium_json(&e, setup)?;
+    let line = format!(
+        "  free autorotation trim (the fastest stable equilibrium; scan of {}): {}\n",
+        s.describe(),
+        json.classification.describe()
+    );
+    Ok(Found {
+        mode: "autorotation",
+        line,
+        solved: None,
+        equilibrium: Some(json.classification),
+        summary: json.trim,
+    })
+}
+
+/// Subintervals of the inverse trim's pre-scan.
+const INVERSE_SCAN_INTERVALS: usize = 16;
+
+/// The inverse trim over a range in which ⟨Q⟩ need not change sign only
+/// once: ⟨Q⟩ at the target rotor speed is scanned at
+/// [`INVERSE_SCAN_INTERVALS`] + 1 input values (each a cold trim), and each
+/// subinterval with a sign change, from LO up, is handed to
+/// [`solve_input_for_rotor_speed`] until one gives a stable autorotation.
+/// (The net torque at fixed Ω is not monotonic in the input: raising the
+/// shaft angle first speeds the rotor up, then stalls it.)
+fn solve_in_range(
+    setup: &SteadySetup,
+    input: SolveFor,
+    omega_rad_s: f64,
+    range: Interval,
+) -> Result<InverseTrim, String> {
+    let n = INVERSE_SCAN_INTERVALS;
+    let values: Vec<f64> = (0..=n)
+        .map(|k| input.to_si(range.lo + (range.hi - range.lo) * k as f64 / n as f64))
+        .collect();
+    let torque = |v: f64| {
+        let m = input.core().apply(&setup.maneuver, v);
+        Trimmer::new(&setup.model, &m, setup.options.trim)
+            .trim(omega_rad_s, None)
+            .ok()
+            .map(|t| t.averages.net_torque_nm)
+    };
+    let q: Vec<Option<f64>> = values.iter().map(|&v| torque(v)).collect();
+    let mut last_error = None;
+    for (k, pair) in q.windows(2).enumerate() {
+        let (Some(a), Some(b)) = (pair[0], pair[1]) else {
+            continue;
+        };
+        if a != 0.0 && a.signum() == b.signum() {
+            continue;
+        }
+        match solve_input_for_rotor_speed(
+            &setup.model,
+            &setup.maneuver,
+            input.core(),
+            omega_rad_s,
+            values[k],
+            values[k + 1],
+            setup.options,
+        ) {
+            Ok(found) => return Ok(found),
+            Err(e) => last_error = Some(e.to_string()),
+        }
+    }
+    let scanned: Vec<String> = values
+        .iter()
+        .zip(&q)
+        .map(|(v, q)| {
+            format!(
+                "{}{}: {}",
+                sig(input.to_user(*v), 4),
+                input.unit(),
+                q.map_or("no trim".into(), |q| format!("{} N·m", sig(q, 3)))
+            )
+        })
+        .collect();
+    Err(last_error.unwrap_or_else(|| {
+        format!(
+            "the net torque at {} rad/s does not change sign over the range ({})",
+            sig(omega_rad_s, 5),
+            scanned.join(", ")
+        )
+    }))
+}
+
+fn inverse(
+    setup: &SteadySetup,
+    input: SolveFor,
+    target_rpm: f64,
+    range: Interval,
+    inputs: &mut SteadyInputs,
+) -> Result<Found, AppError> {
+    input.check_range(range)?;
+    let found = solve_in_range(setup, input, rpm_to_rad_s(target_rpm), range).map_err(|e| {
+        unsolved(
+            format!(
+                "no {} in {}{u} to {}{u} makes the rotor autorotate at {} rpm: {e}",
+                input.flag(),
+                csv_num(range.lo),
+                csv_num(range.hi),
+                csv_num(target_rpm),
+                u = input.unit()
+            ),
+            "widen --range, or choose another --target-rpm (exit code 1)",
+        )
+    })?;
+    let value = input.to_user(found.value);
+    match input {
+        SolveFor::ShaftAngle => inputs.shaft_angle_deg = value,
+        SolveFor::Airspeed => inputs.airspeed_m_s = value,
+        SolveFor::Collective => inputs.collective_deg = value,
+    }
+    let json = equilibrium_json(&found.equilibrium, setup)?;
+    let line = format!(
+        "  inverse trim: maneuver.{} = {}{u} autorotates at {} rpm (searched {}{u} to {}{u}): {}\n",
+        input.key(),
+        sig(value, 7),
+        csv_num(target_rpm),
+        csv_num(range.lo),
+        csv_num(range.hi),
+        json.classification.describe(),
+        u = input.unit()
+    );
+    Ok(Found {
+        mode: "inverse",
+        line,
+        solved: Some(Solved {
+            input: input.flag(),
+            key: format!("maneuver.{}", input.key()),
+            value,
+            target_rotor_speed_rpm: target_rpm,
+            range: [range.lo, range.hi],
+        }),
+        equilibrium: Some(json.classification),
+        summary: json.trim,
+    })
+}
+
+/// Run `autorotor trim`.
+pub fn run(args: &TrimArgs) -> Result<(), AppError> {
+    let loaded = config::load(&args.config, Purpose::Steady)?;
+    let res = &loaded.resolved;
+    let setup = steady::setup(&loaded)?;
+    let mut inputs = SteadyInputs::of(res);
+    if let Some(out) = &args.out {
+        open_out(out, res, &[TRIM_JSON])?;
+    }
+    let found = match (args.rpm, args.target_rpm, args.solve_for) {
+        (Some(rpm), _, _) => fixed(&setup, rpm)?,
+        (None, Some(target), Some(input)) => {
+            let range = args.range.unwrap_or_else(|| input.default_range());
+            inverse(&setup, input, target, range, &mut inputs)?
+        }
+        (None, None, None) => free(&setup)?,
+        _ => {
+            return Err(AppError::Usage(
+                "--target-rpm and --solve-for go together".into(),
+            ))
+        }
+    };
+    let mut text = steady::heading("trim", res);
+    text.push_str(&inputs_line(&inputs));
+    text.push_str(&found.line);
+    text.push_str(&found.summary.table());
+    if let Some(out) = &args.out {
+        let file = TrimFile {
+            header: Header::new(res, inputs),
+            mode: found.mode,
+            solved: found.solved,
+            equilibrium: found.equilibrium,
+            trim: &found.summary,
+        };
+        let json = files::write(out, TRIM_JSON, &json_pretty(&file))?;
+        text.push_str(&wrote(&[json, out.join(crate::run::RESOLVED_TOML)], out));
+    }
+    if !args.quiet {
+        print!("{text}");
+    }
+    Ok(())
+}

@@ -1,0 +1,186 @@
+//! Torque curve → equilibria → hump speed and release outcome, shared by
+//! `torque-curve`, `hump` and `sweep --analysis equilibria`.
+//!
+//! The net torque ⟨Q⟩(Ω) is trimmed at the `[equilibria]` scan speeds; each
+//! sign change between converged neighbours is refined into an equilibrium
+//! (stable where ⟨Q⟩ goes from + to − with rising Ω). The hump speed is the
+//! lowest unstable one; a rotor released at the release speed moves in the
+//! direction of ⟨Q⟩ there to the next stable equilibrium.
+
+use autorotor_core::equilibria::{
+    hump_speed, release_outcome, Equilibrium, ReleaseOutcome, Stability, TorqueAnalysis,
+    TorquePoint,
+};
+use autorotor_core::trim::TrimError;
+use autorotor_core::units::rpm_to_rad_s;
+
+use super::summary::TrimSummary;
+use super::SteadySetup;
+use crate::format::{csv_num, csv_text};
+
+/// A scanned torque curve and what follows from it.
+pub struct CurveAnalysis {
+    /// The scan speeds, rpm (the curve's points, in order).
+    pub speeds_rpm: Vec<f64>,
+    pub curve: Vec<TorquePoint>,
+    /// Sorted by rotor speed; an error when refining a sign change failed.
+    pub equilibria: Result<Vec<Equilibrium>, TrimError>,
+}
+
+/// Columns of `torque_curve.csv`.
+pub const CURVE_COLUMNS: [&str; 14] = [
+    "rotor_speed_rpm",
+    "rotor_speed_rad_s",
+    "net_torque_nm",
+    "aero_torque_nm",
+    "thrust_n",
+    "c_t",
+    "c_q",
+    "mu",
+    "lambda",
+    "a0_deg",
+    "a1_deg",
+    "b1_deg",
+    "converged",
+    "error",
+];
+
+impl CurveAnalysis {
+    /// Scan the torque curve of `setup` and find its equilibria.
+    pub fn run(setup: &SteadySetup) -> CurveAnalysis {
+        let speeds_rpm = setup.scan.speeds_rpm();
+        let omegas: Vec<f64> = speeds_rpm.iter().map(|&r| rpm_to_rad_s(r)).collect();
+        let mut analysis = TorqueAnalysis::new(&setup.model, &setup.maneuver, setup.options);
+        let curve = analysis.torque_curve(&omegas);
+        let equilibria = analysis.equilibria(&curve);
+        CurveAnalysis {
+            speeds_rpm,
+            curve,
+            equilibria,
+        }
+    }
+
+    /// Scan points whose trim converged.
+    pub fn converged_points(&self) -> usize {
+        self.curve.iter().filter(|p| p.trim.is_ok()).count()
+    }
+
+    /// The hump speed (lowest unstable equilibrium), if any.
+    pub fn hump(&self) -> Option<&Equilibrium> {
+        self.equilibria.as_ref().ok().and_then(|e| hump_speed(e))
+    }
+
+    /// The fastest stable equilibrium (the autorotation a spun-up rotor reaches).
+    pub fn fastest_stable(&self) -> Option<&Equilibrium> {
+        self.equilibria.as_ref().ok().and_then(|e| {
+            e.iter()
+                .filter(|e| e.stability == Stability::Stable)
+                .max_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s))
+        })
+    }
+
+    /// What a rotor released at `omega_rad_s` does.
+    pub fn release(&self, omega_rad_s: f64) -> ReleaseOutcome {
+        match &self.equilibria {
+            Ok(e) => release_outcome(&self.curve, e, omega_rad_s),
+            Err(_) => ReleaseOutcome::Unknown,
+        }
+    }
+
+    /// The sign of ⟨Q⟩ at the scan point nearest `omega_rad_s`: whether a
+    /// rotor released there speeds up (for messages).
+    pub fn speeds_up_at(&self, omega_rad_s: f64) -> Option<bool> {
+        self.curve
+            .iter()
+            .filter_map(|p| p.net_torque_nm().map(|q| (p.omega_rad_s, q)))
+            .min_by(|a, b| {
+                (a.0 - omega_rad_s)
+                    .abs()
+                    .total_cmp(&(b.0 - omega_rad_s).abs())
+            })
+            .map(|(_, q)| q > 0.0)
+    }
+
+    /// `torque_curve.csv`: one row per scan speed; a failed trim has
+    /// `converged = false`, empty numeric cells and its error.
+    pub fn csv(&self, model: &autorotor_core::dynamics::RotorModel) -> String {
+        let mut out = CURVE_COLUMNS.join(",");
+        out.push('\n');
+        for (rpm, p) in self.speeds_rpm.iter().zip(&self.curve) {
+            let summary = match &p.trim {
+                Ok(t) => TrimSummary::new(t, model),
+                Err(e) => Err(e.to_string()),
+            };
+            let mut cells = vec![csv_num(*rpm), csv_num(p.omega_rad_s)];
+            match &summary {
+                Ok(s) => {
+                    cells.extend(
+                        [
+                            s.net_torque_nm,
+                            s.aero_torque_nm,
+                            s.thrust_n,
+                            s.c_t,
+                            s.c_q,
+                            s.mu,
+                            s.lambda,
+                            s.a0_deg,
+                            s.a1_deg,
+                            s.b1_deg,
+                        ]
+                        .map(csv_num),
+                    );
+                    cells.push("true".into());
+                    cells.push(String::new());
+                }
+                Err(e) => {
+                    cells.extend(std::iter::repeat(String::new()).take(10));
+                    cells.push("false".into());
+                    cells.push(csv_text(e));
+                }
+            }
+            out.push_str(&cells.join(","));
+            out.push('\n');
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use autorotor_core::aero::AeroModel;
+    use autorotor_core::airfoil::Section;
+    use autorotor_core::atmosphere::Atmosphere;
+    use autorotor_core::dynamics::{ModelOptions, RotorModel};
+    use autorotor_core::presets;
+
+    #[test]
+    fn failed_trims_have_empty_cells_and_their_error() {
+        let p = presets::find("prototype-30ft").unwrap();
+        let model = RotorModel::new(
+            p.rotor,
+            AeroModel::Section(Section::Parametric(p.section)),
+            Atmosphere::sea_level(),
+            ModelOptions::default(),
+        );
+        let a = CurveAnalysis {
+            speeds_rpm: vec![100.0],
+            curve: vec![TorquePoint {
+                omega_rad_s: rpm_to_rad_s(100.0),
+                trim: Err(TrimError::NonFinite {
+                    omega_rad_s: rpm_to_rad_s(100.0),
+                }),
+            }],
+            equilibria: Ok(vec![]),
+        };
+        let csv = a.csv(&model);
+        let row = csv.lines().nth(1).unwrap();
+        assert_eq!(row.split(',').count(), CURVE_COLUMNS.len(), "{row}");
+        assert!(row.starts_with("100,10.47"), "{row}");
+        assert!(
+            row.contains(",,,,,,,,,,false,the state became non-finite"),
+            "{row}"
+        );
+        assert!(!csv.to_ascii_lowercase().contains("nan"));
+    }
+}

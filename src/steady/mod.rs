@@ -1,0 +1,167 @@
+//! The steady analyses (`trim`, `torque-curve`, `hump`, and `sweep`'s
+//! points): periodic trims at fixed rotor speed, torque curves, equilibria
+//! and the hump speed (`autorotor_core::{trim, equilibria}`).
+//!
+//! Their inputs are steady: each manoeuvre schedule's value at t = 0, held
+//! constant ([`crate::config::build::steady_maneuver`]). The trims step in
+//! azimuth by `numerics.step_deg` (so a trim is a periodic orbit of the same
+//! discrete system a simulation integrates), and the rotor-speed range, scan
+//! points and release speed come from `[equilibria]`.
+//!
+//! Submodules: [`summary`] (the trim numbers every output reports, and their
+//! JSON), [`curve`] (torque curve → equilibria → hump speed and release).
+
+pub mod curve;
+pub mod summary;
+
+use autorotor_core::dynamics::{Maneuver, RotorModel};
+use autorotor_core::equilibria::EquilibriumOptions;
+use autorotor_core::trim::TrimOptions;
+use autorotor_core::units::{deg_to_rad, rpm_to_rad_s};
+
+use crate::config::build::{model, steady_maneuver};
+use crate::config::resolved::EquilibriaCfg;
+use crate::config::{Loaded, Resolved};
+use crate::error::AppError;
+use crate::format::{csv_num, significant as sig};
+
+/// The rotor-speed scan of `[equilibria]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scan {
+    pub min_rpm: f64,
+    pub max_rpm: f64,
+    pub points: usize,
+    pub release_rpm: f64,
+}
+
+impl Scan {
+    fn new(e: &EquilibriaCfg) -> Scan {
+        Scan {
+            min_rpm: e.min_rotor_speed_rpm,
+            max_rpm: e.max_rotor_speed_rpm,
+            points: e.points,
+            release_rpm: e.release_rotor_speed_rpm,
+        }
+    }
+
+    /// The scanned speeds, rpm, evenly spaced from min to max (both included).
+    pub fn speeds_rpm(&self) -> Vec<f64> {
+        let n = self.points.max(2);
+        (0..n)
+            .map(|k| {
+                if k + 1 == n {
+                    self.max_rpm
+                } else {
+                    self.min_rpm + (self.max_rpm - self.min_rpm) * k as f64 / (n - 1) as f64
+                }
+            })
+            .collect()
+    }
+
+    pub fn min_rad_s(&self) -> f64 {
+        rpm_to_rad_s(self.min_rpm)
+    }
+
+    pub fn max_rad_s(&self) -> f64 {
+        rpm_to_rad_s(self.max_rpm)
+    }
+
+    pub fn release_rad_s(&self) -> f64 {
+        rpm_to_rad_s(self.release_rpm)
+    }
+
+    /// "40 rotor speeds from 38 to 760 rpm".
+    pub fn describe(&self) -> String {
+        format!(
+            "{} rotor speeds from {} to {} rpm",
+            self.points,
+            sig(self.min_rpm, 5),
+            sig(self.max_rpm, 5)
+        )
+    }
+}
+
+/// Everything a steady analysis needs, in SI core types.
+pub struct SteadySetup {
+    pub model: RotorModel,
+    /// The manoeuvre's inputs at t = 0, held constant.
+    pub maneuver: Maneuver,
+    pub options: EquilibriumOptions,
+    pub scan: Scan,
+}
+
+/// The solver options of a resolved configuration: trims step by
+/// `numerics.step_deg`.
+pub fn options(res: &Resolved) -> EquilibriumOptions {
+    EquilibriumOptions {
+        trim: TrimOptions {
+            step_rad: deg_to_rad(res.numerics.step_deg),
+            ..TrimOptions::default()
+        },
+        ..EquilibriumOptions::default()
+    }
+}
+
+/// Build the steady setup of a configuration loaded with
+/// [`crate::config::Purpose::Steady`].
+pub fn setup(loaded: &Loaded) -> Result<SteadySetup, AppError> {
+    let res = &loaded.resolved;
+    let Some(eq) = &res.equilibria else {
+        // The resolver always gives [equilibria] for the steady purpose.
+        return Err(AppError::Usage(
+            "the configuration has no [equilibria] range (give equilibria.min_rotor_speed_rpm \
+             and equilibria.max_rotor_speed_rpm)"
+                .into(),
+        ));
+    };
+    Ok(SteadySetup {
+        model: model(res, &loaded.src)?,
+        maneuver: steady_maneuver(res),
+        options: options(res),
+        scan: Scan::new(eq),
+    })
+}
+
+/// The steady inputs in user units (the schedules at t = 0).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct SteadyInputs {
+    pub shaft_angle_deg: f64,
+    pub airspeed_m_s: f64,
+    pub collective_deg: f64,
+    pub external_torque_nm: f64,
+}
+
+impl SteadyInputs {
+    pub fn of(res: &Resolved) -> SteadyInputs {
+        let m = &res.maneuver;
+        SteadyInputs {
+            shaft_angle_deg: m.shaft_angle_deg.initial(),
+            airspeed_m_s: m.airspeed_m_s.initial(),
+            collective_deg: m.collective_deg.initial(),
+            external_torque_nm: m.external_torque_nm.initial(),
+        }
+    }
+
+    /// "V = 36.48 m/s, α_s = 4°, θ0 = 6°, Q_ext = 0 N·m".
+    pub fn describe(&self) -> String {
+        format!(
+            "V = {} m/s, α_s = {}°, θ0 = {}°, Q_ext = {} N·m",
+            csv_num(self.airspeed_m_s),
+            csv_num(self.shaft_angle_deg),
+            csv_num(self.collective_deg),
+            csv_num(self.external_torque_nm)
+        )
+    }
+}
+
+/// First line of a steady command's report: "autorotor 0.1.0 trim:
+/// prototype-30ft, 3 blades, R = 4.572 m".
+pub fn heading(command: &str, res: &Resolved) -> String {
+    format!(
+        "autorotor {} {command}: {}, {} blades, R = {} m\n",
+        env!("CARGO_PKG_VERSION"),
+        res.preset.as_deref().unwrap_or("custom rotor"),
+        res.rotor.blades,
+        sig(res.rotor.radius_m, 4)
+    )
+}

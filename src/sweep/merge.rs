@@ -1,0 +1,163 @@
+//! `autorotor merge`: join the part files of a sharded sweep into the files
+//! of the whole sweep, after checking that the parts belong to one sweep
+//! (same autorotor version, analysis, configuration hash, grid and shard
+//! count), that no shard is given twice and that none is missing.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use clap::ValueEnum;
+
+use super::grid::Grid;
+use super::part::Part;
+use super::write_outputs;
+use crate::cli::{Analysis, MergeArgs};
+use crate::error::AppError;
+
+/// Whether a file name is that of a part file.
+fn is_part_name(name: &str) -> bool {
+    name.starts_with("sweep-part-") && name.ends_with(".json")
+}
+
+/// The part files named by the arguments (directories expanded, sorted by name).
+fn part_paths(args: &[PathBuf]) -> Result<Vec<PathBuf>, AppError> {
+    let mut out = Vec::new();
+    for p in args {
+        if !p.is_dir() {
+            out.push(p.clone());
+            continue;
+        }
+        let entries = std::fs::read_dir(p)
+            .map_err(|e| AppError::io(format!("cannot read the directory {}", p.display()), e))?;
+        let mut found: Vec<PathBuf> = entries
+            .filter_map(Result::ok)
+            .map(|e| e.path())
+            .filter(|f| {
+                f.file_name()
+                    .and_then(|n| n.to_str())
+                    .is_some_and(is_part_name)
+            })
+            .collect();
+        if found.is_empty() {
+            return Err(AppError::Usage(format!(
+                "{}: no part files (sweep-part-K-of-N.json) in this directory",
+                p.display()
+            )));
+        }
+        found.sort();
+        out.extend(found);
+    }
+    Ok(out)
+}
+
+/// The first field in which two parts differ, if any.
+fn difference(a: &Part, b: &Part) -> Option<String> {
+    let pair = |what: &str, x: &dyn std::fmt::Display, y: &dyn std::fmt::Display| {
+        Some(format!("{what} ({x} vs {y})"))
+    };
+    if a.autorotor_version != b.autorotor_version {
+        return pair(
+            "autorotor versions",
+            &a.autorotor_version,
+            &b.autorotor_version,
+        );
+    }
+    if a.analysis != b.analysis {
+        return pair("analyses", &a.analysis, &b.analysis);
+    }
+    if a.config_hash != b.config_hash {
+        return pair("configurations", &a.config_hash, &b.config_hash);
+    }
+    if a.points != b.points || a.axes != b.axes {
+        let axes = |p: &Part| {
+            p.axes
+                .iter()
+                .map(|x| format!("{}={}", x.key, x.spec))
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        return pair("grids", &axes(a), &axes(b));
+    }
+    if a.shard.n != b.shard.n {
+        return pair("shard counts", &a.shard.n, &b.shard.n);
+    }
+    None
+}
+
+fn show(p: &Path) -> String {
+    p.display().to_string()
+}
+
+/// Run `autorotor merge`.
+pub fn run(args: &MergeArgs) -> Result<(), AppError> {
+    let paths = part_paths(&args.parts)?;
+    let parts = paths
+        .iter()
+        .map(|p| Part::read(p).map(|part| (p.clone(), part)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let Some((first_path, first)) = parts.first() else {
+        return Err(AppError::Usage("merge needs at least one part file".into()));
+    };
+    let mut by_shard: BTreeMap<usize, &Path> = BTreeMap::new();
+    for (path, part) in &parts {
+        if let Some(d) = difference(first, part) {
+            return Err(AppError::Usage(format!(
+                "{} and {} are parts of different sweeps: their {d} differ",
+                show(first_path),
+                show(path)
+            )));
+        }
+        if let Some(other) = by_shard.insert(part.shard.k, path) {
+            return Err(AppError::Usage(format!(
+                "{} and {} both hold shard {}/{}: the parts overlap",
+                show(other),
+                show(path),
+                part.shard.k,
+                part.shard.n
+            )));
+        }
+    }
+    let n = first.shard.n;
+    let missing: Vec<String> = (1..=n)
+        .filter(|k| !by_shard.contains_key(k))
+        .map(|k| format!("{k}/{n}"))
+        .collect();
+    if !missing.is_empty() {
+        return Err(AppError::Usage(format!(
+            "the parts are incomplete: shard{} {} missing (run `autorotor sweep … --shard K/{n}` \
+             for each)",
+            if missing.len() == 1 { "" } else { "s" },
+            missing.join(", ")
+        )));
+    }
+    let grid = Grid::new(first.axes.clone())?;
+    if grid.len() != first.points {
+        return Err(AppError::Usage(format!(
+            "{}: its grid has {} points, not the {} it states",
+            show(first_path),
+            grid.len(),
+            first.points
+        )));
+    }
+    let analysis = Analysis::from_str(&first.analysis, false).map_err(|_| {
+        AppError::Usage(format!(
+            "{}: unknown analysis \"{}\"",
+            show(first_path),
+            first.analysis
+        ))
+    })?;
+    let mut rows: Vec<_> = parts.iter().flat_map(|(_, p)| p.rows.clone()).collect();
+    rows.sort_by_key(|r| r.index);
+    let written = write_outputs(&args.out, analysis, &grid, &first.config, &rows)?;
+    if !args.quiet {
+        println!(
+            "merged {} parts of {} points ({} converged); wrote {} in {}",
+            parts.len(),
+            rows.len(),
+            rows.iter().filter(|r| r.converged).count(),
+            crate::files::names(&written),
+            args.out.display()
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,218 @@
+//! `autorotor sweep`: a steady analysis at every point of a grid of
+//! configuration values, in parallel, optionally sharded.
+//!
+//! Each grid value is written into the configuration document
+//! ([`overrides`]) and the document is resolved and checked as a file of its
+//! own, so a bad value is reported like a bad key in a file, naming the key
+//! and the grid point. All points of the run (the shard's, with `--shard`)
+//! are checked before any is computed.
+//! Points then run on a rayon pool of `--jobs` threads; every point is
+//! computed alone (no state shared between points), and the rows are
+//! collected in grid order, so the files do not depend on the number of
+//! jobs or on thread timing.
+//!
+//! Sharding ([`part`]): `--shard K/N` computes the points i with
+//! i mod N = K − 1 (strided, so the expensive corners of a grid spread over
+//! the shards) and writes `sweep-part-K-of-N.json`, with the grid, the
+//! configuration text and its hash; [`merge`] checks and joins the parts.
+
+pub mod grid;
+pub mod merge;
+pub mod overrides;
+pub mod part;
+pub mod rows;
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use toml_edit::DocumentMut;
+
+use crate::cli::{Analysis, SweepArgs};
+use crate::config::{self, Loaded, Purpose};
+use crate::error::AppError;
+use crate::files;
+
+use grid::Grid;
+use rows::{Row, SweepInfo};
+
+/// File names in the output directory.
+pub const SWEEP_CSV: &str = "sweep.csv";
+pub const SWEEP_JSON: &str = "sweep.json";
+pub const SWEEP_CONFIG: &str = "sweep.config.toml";
+
+/// FNV-1a (64 bit) of a text, as `fnv1a64:` and 16 hex digits.
+pub fn text_hash(text: &str) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("fnv1a64:{h:016x}")
+}
+
+/// Everything a grid point needs.
+struct Context<'a> {
+    analysis: Analysis,
+    grid: &'a Grid,
+    doc: &'a DocumentMut,
+    /// The configuration's name in messages.
+    name: String,
+    base_dir: &'a Path,
+}
+
+impl Context<'_> {
+    /// The configuration of grid point `index`, resolved and checked.
+    fn point(&self, index: usize) -> Result<Loaded, AppError> {
+        let mut doc = self.doc.clone();
+        for (axis, v) in self.grid.axes.iter().zip(self.grid.point(index)) {
+            overrides::set_number(&mut doc, &axis.key, v, axis.integer())
+                .map_err(|m| AppError::Usage(format!("--param/--values {}: {m}", axis.key)))?;
+        }
+        let label = self.grid.label(index);
+        config::load_text(
+            format!("{} [{label}]", self.name),
+            doc.to_string(),
+            self.base_dir,
+            Purpose::Steady,
+        )
+        .map_err(|mut e| {
+            e.message = format!("{label}: {}", e.message);
+            e.into()
+        })
+    }
+}
+
+/// The first error of `results`, in grid order.
+fn first_error<T>(results: Vec<Result<T, AppError>>) -> Result<Vec<T>, AppError> {
+    results.into_iter().collect()
+}
+
+fn progress_bar(len: usize, quiet: bool) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(len as u64);
+    if let Ok(style) = ProgressStyle::with_template(
+        "{bar:40} {pos}/{len} grid points, {elapsed} elapsed, about {eta} left",
+    ) {
+        bar.set_style(style);
+    }
+    bar
+}
+
+/// The base configuration of a sweep: its document and the text written as
+/// `sweep.config.toml` (and hashed).
+pub fn base(config: &Path) -> Result<(DocumentMut, String), AppError> {
+    let text = config::read(config)?;
+    let name = config.display().to_string();
+    let doc = overrides::base_document(&text, config::base_dir(config)).map_err(|_| {
+        match config::syntax_error_of(&name, &text) {
+            Some(e) => AppError::from(e),
+            None => AppError::Usage(format!("{name}: not a valid TOML document")),
+        }
+    })?;
+    let normalized = doc.to_string();
+    Ok((doc, normalized))
+}
+
+/// Write the files of a whole sweep; returns their paths.
+pub fn write_outputs(
+    out: &Path,
+    analysis: Analysis,
+    grid: &Grid,
+    config_text: &str,
+    rows: &[Row],
+) -> Result<Vec<PathBuf>, AppError> {
+    files::ensure_dir(out)?;
+    let hash = text_hash(config_text);
+    let info = SweepInfo {
+        analysis,
+        config_name: SWEEP_CONFIG,
+        config_hash: &hash,
+        grid,
+    };
+    let (csv, json) = rows::tables(&info, rows);
+    Ok(vec![
+        files::write(out, SWEEP_CSV, &csv)?,
+        files::write(out, SWEEP_JSON, &json)?,
+        files::write(out, SWEEP_CONFIG, config_text)?,
+    ])
+}
+
+/// Run `autorotor sweep`.
+pub fn run(args: &SweepArgs) -> Result<(), AppError> {
+    let grid = Grid::new(args.axes.clone())?;
+    let (doc, config_text) = base(&args.config)?;
+    let ctx = Context {
+        analysis: args.analysis,
+        grid: &grid,
+        doc: &doc,
+        name: args.config.display().to_string(),
+        base_dir: config::base_dir(&args.config),
+    };
+    let indices: Vec<usize> = (0..grid.len())
+        .filter(|&i| args.shard.map_or(true, |s| s.contains(i)))
+        .collect();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.jobs.map_or(0, usize::from))
+        .build()
+        .map_err(|e| AppError::Usage(format!("--jobs: cannot start the worker threads: {e}")))?;
+
+    // Check every point first: bad input stops the sweep before any work.
+    let checked: Vec<Result<(), AppError>> = pool.install(|| {
+        indices
+            .par_iter()
+            .map(|&i| ctx.point(i).map(|_| ()))
+            .collect()
+    });
+    first_error(checked)?;
+
+    let bar = progress_bar(indices.len(), args.quiet);
+    let results: Vec<Result<Row, AppError>> = pool.install(|| {
+        indices
+            .par_iter()
+            .map(|&i| {
+                let row = ctx
+                    .point(i)
+                    .and_then(|loaded| rows::compute(ctx.analysis, i, &loaded));
+                bar.inc(1);
+                row
+            })
+            .collect()
+    });
+    bar.finish_and_clear();
+    let rows = first_error(results)?;
+    let converged = rows.iter().filter(|r| r.converged).count();
+
+    let (written, what) = match args.shard {
+        None => (
+            write_outputs(&args.out, args.analysis, &grid, &config_text, &rows)?,
+            format!("sweep: {} points", grid.len()),
+        ),
+        Some(shard) => {
+            files::ensure_dir(&args.out)?;
+            let part = part::Part::new(args.analysis, &grid, &config_text, shard, rows.clone());
+            (
+                vec![part.write(&args.out)?],
+                format!(
+                    "sweep shard {}/{}: {} of {} points",
+                    shard.k,
+                    shard.n,
+                    rows.len(),
+                    grid.len()
+                ),
+            )
+        }
+    };
+    if !args.quiet {
+        println!(
+            "{what}, {converged} converged ({} analysis); wrote {} in {}",
+            rows::analysis_name(args.analysis),
+            files::names(&written),
+            args.out.display()
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,330 @@
+//! One grid point's result, and `sweep.csv` / `sweep.json` from the rows.
+//!
+//! A [`Row`] holds the numbers as computed (it is also what a shard's part
+//! file stores), and [`Table`] turns rows into both files, so a merged
+//! sweep is written by the same code as an unsharded one.
+
+use autorotor_core::equilibria::{autorotation_trim, Equilibrium};
+use autorotor_core::trim::Trimmer;
+use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
+
+use crate::cli::Analysis;
+use crate::config::Loaded;
+use crate::error::AppError;
+use crate::format::{csv_num, csv_text, json_pretty};
+use crate::steady::curve::CurveAnalysis;
+use crate::steady::summary::{rpm_of, ReleaseJson, TrimSummary};
+use crate::steady::{self, SteadySetup};
+
+use super::grid::Grid;
+
+/// The equilibria-analysis cells of a row.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EquilibriaCells {
+    /// Equilibria found in the range.
+    pub count: usize,
+    pub stable: usize,
+    pub hump_speed_rpm: Option<f64>,
+    /// "settles", "stops", "overspeeds" or "unknown".
+    pub release_outcome: String,
+    pub release_settles_rpm: Option<f64>,
+}
+
+/// The result at one grid point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Row {
+    pub index: usize,
+    pub converged: bool,
+    /// The trim (trim analysis), or the fastest stable equilibrium's trim.
+    pub trim: Option<TrimSummary>,
+    pub equilibria: Option<EquilibriaCells>,
+    pub error: Option<String>,
+}
+
+impl Row {
+    fn failed(index: usize, error: String) -> Row {
+        Row {
+            index,
+            converged: false,
+            trim: None,
+            equilibria: None,
+            error: Some(error),
+        }
+    }
+
+    fn from_summary(index: usize, s: Result<TrimSummary, String>) -> Row {
+        match s {
+            Ok(t) => Row {
+                index,
+                converged: true,
+                trim: Some(t),
+                equilibria: None,
+                error: None,
+            },
+            Err(e) => Row::failed(index, e),
+        }
+    }
+}
+
+/// Run `analysis` at grid point `index`, whose configuration is `loaded`.
+/// A numerical failure is a row with its error; an `Err` is bad input.
+pub fn compute(analysis: Analysis, index: usize, loaded: &Loaded) -> Result<Row, AppError> {
+    let setup = steady::setup(loaded)?;
+    let summary = |e: &Equilibrium, setup: &SteadySetup| TrimSummary::new(&e.trim, &setup.model);
+    Ok(match analysis {
+        Analysis::Trim => {
+            let omega = loaded.resolved.initial.rotor_speed.rad_s();
+            let mut trimmer = Trimmer::new(&setup.model, &setup.maneuver, setup.options.trim);
+            let s = trimmer
+                .trim(omega, None)
+                .map_err(|e| e.to_string())
+                .and_then(|t| TrimSummary::new(&t, &setup.model));
+            Row::from_summary(index, s)
+        }
+        Analysis::Autorotation => {
+            let s = &setup.scan;
+            let found = autorotation_trim(
+                &setup.model,
+                &setup.maneuver,
+                s.min_rad_s(),
+                s.max_rad_s(),
+                s.points,
+                setup.options,
+            );
+            let s = found
+                .map_err(|e| e.to_string())
+                .and_then(|e| summary(&e, &setup));
+            Row::from_summary(index, s)
+        }
+        Analysis::Equilibria => {
+            let a = CurveAnalysis::run(&setup);
+            match &a.equilibria {
+                Err(e) => Row::failed(index, e.to_string()),
+                Ok(eqs) => {
+                    let trim = match a.fastest_stable() {
+                        Some(e) => match summary(e, &setup) {
+                            Ok(t) => Some(t),
+                            Err(m) => return Ok(Row::failed(index, m)),
+                        },
+                        None => None,
+                    };
+                    let release = ReleaseJson::new(
+                        setup.scan.release_rpm,
+                        &a.release(setup.scan.release_rad_s()),
+                    );
+                    Row {
+                        index,
+                        converged: true,
+                        trim,
+                        equilibria: Some(EquilibriaCells {
+                            count: eqs.len(),
+                            stable: eqs
+                                .iter()
+                                .filter(|e| {
+                                    e.stability == autorotor_core::equilibria::Stability::Stable
+                                })
+                                .count(),
+                            hump_speed_rpm: a.hump().map(|e| rpm_of(e.omega_rad_s)),
+                            release_outcome: release.outcome.to_string(),
+                            release_settles_rpm: release.settles_at_rpm,
+                        }),
+                        error: None,
+                    }
+                }
+            }
+        }
+    })
+}
+
+/// The result columns of every analysis, after the grid keys and `converged`.
+const TRIM_COLUMNS: [&str; 21] = [
+    "rotor_speed_rpm",
+    "net_torque_nm",
+    "aero_torque_nm",
+    "thrust_n",
+    "c_t",
+    "c_h",
+    "c_q",
+    "mu",
+    "lambda",
+    "lift_n",
+    "drag_n",
+    "lift_to_drag",
+    "induced_velocity_m_s",
+    "a0_deg",
+    "a1_deg",
+    "b1_deg",
+    "a2_deg",
+    "b2_deg",
+    "flap_0_deg",
+    "flap_180_deg",
+    "iterations",
+];
+
+/// The further columns of the equilibria analysis.
+const EQUILIBRIA_COLUMNS: [&str; 5] = [
+    "equilibria",
+    "stable_equilibria",
+    "hump_speed_rpm",
+    "release_outcome",
+    "release_settles_rpm",
+];
+
+/// One cell, written the same way into both files.
+enum Cell {
+    Num(Option<f64>),
+    Int(Option<usize>),
+    Bool(bool),
+    Text(Option<String>),
+}
+
+impl Cell {
+    fn csv(&self) -> String {
+        match self {
+            Cell::Num(v) => v.map_or_else(String::new, csv_num),
+            Cell::Int(v) => v.map_or_else(String::new, |n| n.to_string()),
+            Cell::Bool(b) => b.to_string(),
+            Cell::Text(t) => t.as_deref().map_or_else(String::new, csv_text),
+        }
+    }
+
+    fn json(&self) -> Value {
+        match self {
+            Cell::Num(v) => v.filter(|x| x.is_finite()).map_or(Value::Null, Value::from),
+            Cell::Int(v) => v.map_or(Value::Null, Value::from),
+            Cell::Bool(b) => Value::Bool(*b),
+            Cell::Text(t) => t.as_ref().map_or(Value::Null, |s| Value::from(s.as_str())),
+        }
+    }
+}
+
+fn trim_cells(t: Option<&TrimSummary>) -> Vec<Cell> {
+    let num = |f: fn(&TrimSummary) -> f64| Cell::Num(t.map(f));
+    vec![
+        num(|t| t.rotor_speed_rpm),
+        num(|t| t.net_torque_nm),
+        num(|t| t.aero_torque_nm),
+        num(|t| t.thrust_n),
+        num(|t| t.c_t),
+        num(|t| t.c_h),
+        num(|t| t.c_q),
+        num(|t| t.mu),
+        num(|t| t.lambda),
+        num(|t| t.lift_n),
+        num(|t| t.drag_n),
+        Cell::Num(t.and_then(|t| t.lift_to_drag)),
+        num(|t| t.induced_velocity_m_s),
+        num(|t| t.a0_deg),
+        num(|t| t.a1_deg),
+        num(|t| t.b1_deg),
+        num(|t| t.a2_deg),
+        num(|t| t.b2_deg),
+        num(|t| t.flap_0_deg),
+        num(|t| t.flap_180_deg),
+        Cell::Int(t.map(|t| t.iterations)),
+    ]
+}
+
+fn equilibria_cells(e: Option<&EquilibriaCells>) -> Vec<Cell> {
+    vec![
+        Cell::Int(e.map(|e| e.count)),
+        Cell::Int(e.map(|e| e.stable)),
+        Cell::Num(e.and_then(|e| e.hump_speed_rpm)),
+        Cell::Text(e.map(|e| e.release_outcome.clone())),
+        Cell::Num(e.and_then(|e| e.release_settles_rpm)),
+    ]
+}
+
+/// What `sweep.json` records besides the rows.
+pub struct SweepInfo<'a> {
+    pub analysis: Analysis,
+    pub config_name: &'a str,
+    pub config_hash: &'a str,
+    pub grid: &'a Grid,
+}
+
+/// The grid order, in words (for `sweep.json`).
+pub const ORDER: &str = "row-major cartesian product of the axes in command-line order: the \
+                         first axis varies slowest, the last fastest";
+
+#[derive(Serialize)]
+struct GridJson<'a> {
+    order: &'static str,
+    points: usize,
+    axes: &'a [super::grid::Axis],
+}
+
+#[derive(Serialize)]
+struct SweepJson<'a> {
+    autorotor_version: &'static str,
+    analysis: &'static str,
+    /// The configuration the grid values were written into.
+    config: &'a str,
+    config_hash: &'a str,
+    grid: GridJson<'a>,
+    columns: Vec<String>,
+    rows: Vec<Value>,
+}
+
+/// The name of an analysis, as on the command line.
+pub fn analysis_name(a: Analysis) -> &'static str {
+    match a {
+        Analysis::Autorotation => "autorotation",
+        Analysis::Trim => "trim",
+        Analysis::Equilibria => "equilibria",
+    }
+}
+
+/// `sweep.csv` and `sweep.json` of `rows` (in grid order).
+pub fn tables(info: &SweepInfo, rows: &[Row]) -> (String, String) {
+    let mut columns: Vec<String> = info.grid.axes.iter().map(|a| a.key.clone()).collect();
+    columns.push("converged".into());
+    columns.extend(TRIM_COLUMNS.iter().map(|c| c.to_string()));
+    let equilibria = info.analysis == Analysis::Equilibria;
+    if equilibria {
+        columns.extend(EQUILIBRIA_COLUMNS.iter().map(|c| c.to_string()));
+    }
+    columns.push("error".into());
+
+    let mut csv = columns.join(",");
+    csv.push('\n');
+    let mut json_rows = Vec::with_capacity(rows.len());
+    for row in rows {
+        let mut cells: Vec<Cell> = info
+            .grid
+            .point(row.index)
+            .into_iter()
+            .map(|v| Cell::Num(Some(v)))
+            .collect();
+        cells.push(Cell::Bool(row.converged));
+        cells.extend(trim_cells(row.trim.as_ref()));
+        if equilibria {
+            cells.extend(equilibria_cells(row.equilibria.as_ref()));
+        }
+        cells.push(Cell::Text(row.error.clone()));
+        let line: Vec<String> = cells.iter().map(Cell::csv).collect();
+        csv.push_str(&line.join(","));
+        csv.push('\n');
+        let mut object = Map::new();
+        object.insert("index".into(), Value::from(row.index));
+        for (name, cell) in columns.iter().zip(&cells) {
+            object.insert(name.clone(), cell.json());
+        }
+        json_rows.push(Value::Object(object));
+    }
+    let json = SweepJson {
+        autorotor_version: env!("CARGO_PKG_VERSION"),
+        analysis: analysis_name(info.analysis),
+        config: info.config_name,
+        config_hash: info.config_hash,
+        grid: GridJson {
+            order: ORDER,
+            points: info.grid.len(),
+            axes: &info.grid.axes,
+        },
+        columns,
+        rows: json_rows,
+    };
+    (csv, json_pretty(&json))
+}
