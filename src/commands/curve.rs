@@ -23,11 +23,6 @@ pub const TORQUE_CURVE_CSV: &str = "torque_curve.csv";
 pub const EQUILIBRIA_JSON: &str = "equilibria.json";
 pub const HUMP_JSON: &str = "hump.json";
 
-/// Advance ratio from which `--criterion exists` counts an equilibrium as
-/// windmilling, not autorotating (the core's suggestion: near μ = 1 the
-/// reverse-flow region reaches the tip).
-const EXISTS_MAX_ADVANCE_RATIO: f64 = 0.9;
-
 /// Default `--range` of `hump --min-shaft-angle`, degrees.
 const MIN_SHAFT_ANGLE_RANGE_DEG: Interval = Interval { lo: 0.0, hi: 45.0 };
 
@@ -257,7 +252,6 @@ fn min_shaft_angle(
         },
         Criterion::Exists => AutorotationCriterion::Exists {
             scan_points: scan.points,
-            max_advance_ratio: EXISTS_MAX_ADVANCE_RATIO,
         },
     };
     let found = minimum_shaft_angle_by(
@@ -312,7 +306,7 @@ fn min_shaft_angle(
     };
     let how = match criterion {
         Criterion::Release => format!("after a release at {} rpm", sig(scan.release_rpm, 6)),
-        Criterion::Exists => "(a stable root of the net torque at μ < 0.9)".to_string(),
+        Criterion::Exists => "(a stable root of the net torque at μ < 0.9, not a jump)".to_string(),
     };
     text.push_str(&format!(
         "  minimum shaft angle for autorotation {how}: {}° (searched {}° to {}°{at_bottom})\n  \

@@ -112,6 +112,10 @@ pub struct EquilibriumOptions {
     pub omega_tolerance: f64,
     /// Relative step of the central difference for d⟨Q⟩/dΩ.
     pub slope_step: f64,
+    /// A stable equilibrium counts as an autorotation only below this advance
+    /// ratio (near μ = 1 the reverse-flow region reaches the blade tip and a
+    /// low-rpm, low-lift windmilling equilibrium appears; 0.9 excludes it).
+    pub max_autorotation_advance_ratio: f64,
 }
 
 impl Default for EquilibriumOptions {
@@ -120,6 +124,7 @@ impl Default for EquilibriumOptions {
             trim: TrimOptions::default(),
             omega_tolerance: 1e-11,
             slope_step: 1e-4,
+            max_autorotation_advance_ratio: 0.9,
         }
     }
 }
@@ -141,7 +146,12 @@ impl<'a> TorqueAnalysis<'a> {
         }
     }
 
-    /// Periodic trim at Ω, warm-started from the nearest converged trim.
+    /// Periodic trim at Ω, warm-started from the nearest converged trim if
+    /// one lies within 2 % (root refinement). Farther apart, trims start cold
+    /// (flat rotor, time-marched): near stall the flapping can have two
+    /// periodic branches, and a scan warm-started from one rotor speed to the
+    /// next would follow one branch past its end (hysteresis); cold starts
+    /// make every scan point independent of the scan's history.
     pub fn trim(&mut self, omega_rad_s: f64) -> Result<PeriodicTrim, TrimError> {
         let guess = self
             .cache
@@ -151,7 +161,7 @@ impl<'a> TorqueAnalysis<'a> {
                     .abs()
                     .total_cmp(&(b.0 - omega_rad_s).abs())
             })
-            .filter(|(w, _)| (w / omega_rad_s - 1.0).abs() < 0.25)
+            .filter(|(w, _)| (w / omega_rad_s - 1.0).abs() < 0.02)
             .map(|(_, s)| s.clone());
         let result = match guess {
             Some(g) => self
@@ -481,12 +491,13 @@ pub fn solve_input_for_rotor_speed(
 /// What a rotor released at some speed does, searched by trims.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Release {
-    /// Reaches this stable autorotation (μ < 1).
+    /// Reaches this stable autorotation ([`Equilibrium::is_autorotation`]).
     Settles(Box<Equilibrium>),
     /// Spins up past the top of the searched range (still autorotating).
     Overspeeds,
-    /// Slows down to a stable *windmilling* state with μ ≥ 1 (most of the
-    /// disk in reverse flow): the rotor has lost its rpm, not autorotating.
+    /// Reaches a stable state that is not an autorotation: a windmilling
+    /// equilibrium at high advance ratio (most of the disk in reverse flow),
+    /// or a jump between flapping branches.
     Windmills(Box<Equilibrium>),
     /// Slows down with no equilibrium above the bottom of the range (or
     /// below a speed where the flapping has no periodic solution, e.g. the
@@ -498,6 +509,17 @@ impl Release {
     /// Whether this is an autorotation (settling at μ < 1 or spinning up).
     pub fn autorotates(&self) -> bool {
         matches!(self, Release::Settles(_) | Release::Overspeeds)
+    }
+}
+
+impl Equilibrium {
+    /// Whether this is an autorotation in the gyroplane sense: stable, ⟨Q⟩
+    /// passing smoothly through zero (not a jump between flapping branches),
+    /// and μ below `max_advance_ratio`.
+    pub fn is_autorotation(&self, max_advance_ratio: f64) -> bool {
+        self.stability == Stability::Stable
+            && matches!(self.crossing, Crossing::Root { .. })
+            && self.trim.averages.mu < max_advance_ratio
     }
 }
 
@@ -538,11 +560,13 @@ pub fn release(
                 (prev, next)
             };
             let eq = analysis.refine(lo, hi)?;
-            return Ok(if eq.trim.averages.mu >= 1.0 {
-                Release::Windmills(Box::new(eq))
-            } else {
-                Release::Settles(Box::new(eq))
-            });
+            return Ok(
+                if eq.is_autorotation(options.max_autorotation_advance_ratio) {
+                    Release::Settles(Box::new(eq))
+                } else {
+                    Release::Windmills(Box::new(eq))
+                },
+            );
         }
         prev = next;
     }
@@ -554,19 +578,13 @@ pub enum AutorotationCriterion {
     /// The rotor spun to this speed and released at the full airspeed
     /// reaches a stable autorotation ([`release`]).
     Release { omega0_rad_s: f64 },
-    /// A stable autorotation (⟨Q⟩ passing smoothly through zero — not a jump
-    /// between flapping branches — below `max_advance_ratio`) exists somewhere
-    /// in the rotor-speed range: what a rotor reaches when the airspeed is raised slowly from
-    /// zero while it turns (the tunnel procedure of the paper's Table 3, for
-    /// sections whose data do not depend on Reynolds number: the equilibria
-    /// then scale with V, so the rotor stays above the hump speed).
-    /// Equilibria at μ ≥ `max_advance_ratio` are windmilling, not
-    /// autorotation (near μ = 1 the reverse-flow region reaches the blade tip
-    /// and a low-rpm, low-lift equilibrium appears; 0.9 excludes it).
-    Exists {
-        scan_points: usize,
-        max_advance_ratio: f64,
-    },
+    /// A stable autorotation ([`Equilibrium::is_autorotation`]) exists
+    /// somewhere in the rotor-speed range: what a rotor reaches when the
+    /// airspeed is raised slowly from zero while it turns (the tunnel
+    /// procedure of the paper's Table 3, for sections whose data do not
+    /// depend on Reynolds number: the equilibria then scale with V, so the
+    /// rotor stays above the hump speed).
+    Exists { scan_points: usize },
 }
 
 /// The smallest shaft angle found by [`minimum_shaft_angle`].
@@ -628,10 +646,7 @@ pub fn autorotation_at(
             omega_max_rad_s,
             options,
         ),
-        AutorotationCriterion::Exists {
-            scan_points,
-            max_advance_ratio,
-        } => {
+        AutorotationCriterion::Exists { scan_points } => {
             let n = scan_points.max(3);
             let omegas: Vec<f64> = (0..n)
                 .map(|k| {
@@ -644,11 +659,7 @@ pub fn autorotation_at(
             let eqs = analysis.equilibria(&curve)?;
             Ok(eqs
                 .into_iter()
-                .filter(|e| {
-                    e.stability == Stability::Stable
-                        && e.trim.averages.mu < max_advance_ratio
-                        && matches!(e.crossing, Crossing::Root { .. })
-                })
+                .filter(|e| e.is_autorotation(options.max_autorotation_advance_ratio))
                 .max_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s))
                 .map_or(Release::Stops, |e| Release::Settles(Box::new(e))))
         }
