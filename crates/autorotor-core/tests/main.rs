@@ -2,6 +2,7 @@
 
 mod support;
 
+mod airfoils;
 mod equilibria;
 mod lagrangian;
 mod oracles;

@@ -25,7 +25,8 @@
 //! 1,0.1100,0.0092
 //! ```
 //!
-//! This is the layout of the Sandia SAND80-2114 files in `shared/data/airfoils/`.
+//! This is the layout of the Sandia SAND80-2114 files in `shared/data/airfoils/` and of the
+//! shipped polars (with a `re` column); [`write_csv`] writes it.
 
 use std::path::Path;
 
@@ -285,6 +286,38 @@ pub fn load_polars(path: &Path, reynolds: Option<f64>) -> Result<Vec<PolarAtRe>,
     }
 }
 
+/// Writes polars in this format, one row per point, with a `re` column (so the file
+/// reads back with `reynolds = None`) and `comments` as `#` lines first (each line of
+/// each comment prefixed by `# `).
+///
+/// Numbers use Rust's shortest round-trip formatting, so cl, cd, cm and Re read back
+/// bit-exactly and α within one rounding of the degree/radian conversions.
+pub fn write_csv(polars: &[PolarAtRe], comments: &[&str]) -> String {
+    use std::fmt::Write as _;
+    let mut out = String::new();
+    for comment in comments {
+        for line in comment.lines() {
+            let _ = writeln!(out, "# {line}");
+        }
+    }
+    out.push_str("re,alpha_deg,cl,cd,cm\n");
+    for p in polars {
+        for i in 0..p.alpha_rad.len() {
+            let value = |v: &[f64]| v.get(i).copied().unwrap_or(0.0);
+            let _ = writeln!(
+                out,
+                "{},{},{},{},{}",
+                p.reynolds,
+                p.alpha_rad[i].to_degrees(),
+                value(&p.cl),
+                value(&p.cd),
+                value(&p.cm)
+            );
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::table::AirfoilTable;
@@ -439,6 +472,38 @@ mod tests {
             parse_error(parse_polars("re,alpha_deg,cl,cd\n0,0,0,0\n", "case", None).unwrap_err());
         assert_eq!(line, 2);
         assert!(msg.contains("column 're'"), "{msg}");
+    }
+
+    #[test]
+    fn write_csv_round_trip() {
+        let polars = vec![
+            PolarAtRe {
+                reynolds: 3.6e5,
+                alpha_rad: vec![-std::f64::consts::PI, -0.1, 0.0, 0.2, std::f64::consts::PI],
+                cl: vec![0.0, -0.61234567891, 0.0, 1.2e-3, 0.0],
+                cd: vec![0.025, 0.011, 0.0081, 0.0123456789, 0.025],
+                cm: vec![0.0, 0.01, 0.0, -0.02, 0.0],
+            },
+            PolarAtRe {
+                reynolds: 1e7,
+                alpha_rad: vec![-std::f64::consts::PI, 1.0, std::f64::consts::PI],
+                cl: vec![0.0, 1.1, 0.0],
+                cd: vec![0.02, 1.4, 0.02],
+                cm: vec![0.0, -0.3, 0.0],
+            },
+        ];
+        let text = write_csv(&polars, &["provenance: test\nsecond line"]);
+        assert!(text.starts_with("# provenance: test\n# second line\nre,alpha_deg,cl,cd,cm\n"));
+        let back = parse_polars(&text, "rt", None).unwrap();
+        assert_eq!(back.len(), 2);
+        for (a, b) in polars.iter().zip(&back) {
+            assert_eq!(a.reynolds, b.reynolds);
+            assert_eq!((&a.cl, &a.cd, &a.cm), (&b.cl, &b.cd, &b.cm));
+            for (x, y) in a.alpha_rad.iter().zip(&b.alpha_rad) {
+                assert!((x - y).abs() < 1e-15, "{x} vs {y}");
+            }
+        }
+        AirfoilTable::new("rt", back, false).unwrap();
     }
 
     #[test]

@@ -9,13 +9,24 @@
 //!   quadratic drag polar, flat-plate beyond stall (the fallback when no table
 //!   is given, and the section of equations.md §12).
 //!
+//! Data: [`shipped`] polars (NACA 0012, NACA 0015, Göttingen 429; Re 5·10⁴–10⁷,
+//! compiled in); readers for our [`csv`] (and [`csv::write_csv`]), [`c81`],
+//! [`xfoil`] and OpenFAST [`aerodyn`] files; [`extend`] turns an attached-flow
+//! polar into the 360° one a table needs.
+//!
 //! Angle of attack convention: α in (−π, π], positive nose-up relative to the
 //! local wind; |α| near π is reverse flow (trailing edge first).
 
+pub mod aerodyn;
+pub mod c81;
 pub mod csv;
+pub mod extend;
 pub mod parametric;
+pub mod shipped;
 pub mod table;
+pub mod xfoil;
 
+pub use extend::{extend_to_360, ExtensionOptions};
 pub use parametric::ParametricAirfoil;
 pub use table::{AirfoilTable, PolarAtRe};
 

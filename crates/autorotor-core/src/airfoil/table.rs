@@ -449,7 +449,7 @@ fn fmt_range(alpha_rad: &[f64]) -> String {
 }
 
 /// Re, lengths, finiteness, ordering and cd ≥ 0.
-fn check_basic(p: &PolarAtRe) -> Result<(), String> {
+pub(super) fn check_basic(p: &PolarAtRe) -> Result<(), String> {
     // `is_normal` also excludes subnormals, which [`FastLn`] does not handle.
     if !(p.reynolds.is_normal() && p.reynolds > 0.0) {
         return Err(format!(
@@ -563,7 +563,8 @@ fn check_coverage(p: &PolarAtRe) -> Result<(), String> {
         return Err(format!(
             "{}: the data cover α = {}, but a 360° table must span exactly -180°..=180° \
              (within 1e-9 rad); for a symmetric section give 0°..=180° and enable mirroring, \
-             otherwise extend the data to the full 360°",
+             otherwise extend the data to the full 360° (e.g. attached-flow data with \
+             airfoil::extend::extend_to_360, Viterna–Corrigan)",
             re_label(p.reynolds),
             fmt_range(&p.alpha_rad)
         ));
