@@ -139,6 +139,9 @@ pub enum Command {
     /// List the built-in rotor presets, or print one as TOML.
     #[command(after_help = EXIT_CODES)]
     Presets(PresetsArgs),
+    /// Airfoil sections: show, convert, extend to 360° and plot polars.
+    #[command(after_help = crate::commands::airfoil::EXIT_CODES)]
+    Airfoil(crate::commands::airfoil::AirfoilArgs),
 }
 
 fn steady_long_help() -> String {
@@ -437,6 +440,7 @@ fn dispatch(cmd: &Command) -> Result<(), AppError> {
         Command::Hump(args) => crate::commands::curve::hump(args),
         Command::Sweep(args) => crate::sweep::run(args),
         Command::Merge(args) => crate::sweep::merge::run(args),
+        Command::Airfoil(args) => crate::commands::airfoil::run(args),
         Command::Presets(args) => {
             match &args.show {
                 Some(name) => print!("{}", crate::presets::show(name)?),

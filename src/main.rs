@@ -4,7 +4,9 @@
 //! `trim`, `torque-curve` and `hump` analyse the steady rotor (periodic
 //! trims, equilibria, hump speed); `sweep` runs one of those over a grid of
 //! configuration values (in parallel, or sharded and joined by `merge`);
-//! `autorotor presets [--show NAME]` lists the built-in rotors. The physics
+//! `autorotor presets [--show NAME]` lists the built-in rotors;
+//! `autorotor airfoil show|convert|extend|plot` works with section data
+//! (plots through [`plot`]). The physics
 //! lives in `autorotor-core`; this binary reads and checks the configuration
 //! ([`config`]), runs it ([`run`], [`steady`], [`commands`], [`sweep`]) and
 //! writes the outputs ([`output`], [`files`]).
@@ -17,6 +19,7 @@ mod error;
 mod files;
 mod format;
 mod output;
+mod plot;
 mod presets;
 mod run;
 mod source;

@@ -1,15 +1,47 @@
 //! `autorotor presets`: the paper's rotors (autorotor_core::presets), listed
-//! with their key numbers or printed as a pasteable TOML block.
+//! with their key numbers or printed as a pasteable TOML block. A preset's
+//! default section is its shipped polar (`kind = "shipped"`); its parametric
+//! section (`kind = "parametric"`) is the alternative.
 
+use autorotor_core::airfoil::shipped;
 use autorotor_core::atmosphere::Atmosphere;
 use autorotor_core::presets::{self, Preset};
 use autorotor_core::units::rad_to_deg;
 
 use crate::config::resolve::{parametric_cfg, rotor_cfg_from_preset};
-use crate::config::resolved::{rotor_and_airfoil_toml, AirfoilCfg};
+use crate::config::resolved::{airfoil_toml, rotor_and_airfoil_toml, AirfoilCfg};
 use crate::config::schema;
 use crate::error::AppError;
 use crate::format::{significant as sig, user_units};
+
+/// Four significant digits without trailing zeros ("0.016", "14.9", "2").
+fn short(v: f64) -> String {
+    let s = sig(v, 4);
+    if s.contains('.') && !s.contains(['e', 'E']) {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// The preset's parametric alternative in words.
+fn parametric_words(p: &Preset) -> String {
+    let c = parametric_cfg(&p.section);
+    format!(
+        "a = {}/rad, stall {}°, c_d0 = {}, c_d1 = {}/rad, c_d2 = {}/rad², c_d90 = {}",
+        short(c.lift_slope_per_rad),
+        short(c.stall_deg),
+        short(c.cd0),
+        short(c.cd1_per_rad),
+        short(c.cd2_per_rad2),
+        short(c.cd90)
+    )
+}
+
+/// The shipped polar's title ("NACA 0015"), or its name.
+fn polar_title(p: &Preset) -> &'static str {
+    shipped::title(p.polar).unwrap_or(p.polar)
+}
 
 fn describe(p: &Preset) -> String {
     let r = &p.rotor;
@@ -30,6 +62,8 @@ fn describe(p: &Preset) -> String {
          {pad}I_h = {ih} kg·m², I_p = {ip} kg·m², W·d_CM = {wd} N·m, {stops}\n\
          {pad}Lock number {lock} at sea level (a = {a}/rad)\n\
          {pad}section: {note}\n\
+         {pad}[airfoil] default: kind = \"shipped\", name = \"{polar}\" ({polar_title}, 360°, Re 5·10⁴–10⁷)\n\
+         {pad}[airfoil] alternative: kind = \"parametric\" ({parametric})\n\
          {pad}paper's operating point: {op}; collective {theta}°\n\
          {notes}",
         name = p.name,
@@ -48,6 +82,9 @@ fn describe(p: &Preset) -> String {
         a = sig(p.section.lift_slope_per_rad, 3),
         stops = stops,
         note = p.section_note,
+        polar = p.polar,
+        polar_title = polar_title(p),
+        parametric = parametric_words(p),
         notes = p
             .data_notes
             .iter()
@@ -75,7 +112,9 @@ pub fn list() -> String {
     out
 }
 
-/// The text of `autorotor presets --show NAME`: a `[rotor]` + `[airfoil]` block.
+/// The text of `autorotor presets --show NAME`: a `[rotor]` + `[airfoil]` block
+/// (the shipped polar), then the parametric alternative as a commented-out
+/// `[airfoil]` table.
 pub fn show(name: &str) -> Result<String, AppError> {
     let Some(p) = presets::find(name) else {
         let names = presets::names();
@@ -97,6 +136,8 @@ pub fn show(name: &str) -> Result<String, AppError> {
         "Preset \"{name}\": {title}\n\
          Source: {source}\n\
          Section: {note}\n\
+         [airfoil] below is the default, the shipped polar {polar} ({polar_title}); the\n\
+         parametric alternative is commented out at the end.\n\
          Paper's operating point: {op}\n\
          The paper's collective for this rotor: collective_deg = {collective} in [maneuver].\n\
          Every value is explicit: use this block instead of `preset = \"{name}\"`,\n\
@@ -105,14 +146,26 @@ pub fn show(name: &str) -> Result<String, AppError> {
         title = p.title,
         source = p.source,
         note = p.section_note,
+        polar = p.polar,
+        polar_title = polar_title(&p),
         op = p.operating_point,
         collective = crate::format::toml_float(collective),
     );
-    Ok(rotor_and_airfoil_toml(
+    let mut text = rotor_and_airfoil_toml(
         &header,
         &rotor_cfg_from_preset(&p),
-        &AirfoilCfg::Parametric(parametric_cfg(&p.section)),
-    ))
+        &AirfoilCfg::Shipped {
+            name: p.polar.to_string(),
+        },
+    );
+    text.push_str(
+        "\n# The parametric alternative (equations.md §12 model): replace the [airfoil]\n\
+         # table above with\n",
+    );
+    for line in airfoil_toml(&AirfoilCfg::Parametric(parametric_cfg(&p.section))).lines() {
+        text.push_str(&format!("# {line}\n"));
+    }
+    Ok(text)
 }
 
 #[cfg(test)]
@@ -127,5 +180,54 @@ mod tests {
             assert!(v.get("rotor").is_some() && v.get("airfoil").is_some());
         }
         assert!(show("nope").is_err());
+    }
+
+    /// `--show` gives the shipped polar; uncommenting the alternative gives
+    /// the preset's parametric section, and both resolve like the preset.
+    #[test]
+    fn show_resolves_to_the_presets_sections() {
+        use crate::config::{load_text, Purpose};
+        let rest = "\n[initial]\nrotor_speed_rpm = 400.0\n\n[maneuver]\nduration_s = 0.1\n\
+                    airspeed_m_s = 20.0\nshaft_angle_deg = 8.0\ncollective_deg = 2.0\n";
+        let resolve = |text: String| {
+            load_text(
+                "t.toml".into(),
+                text,
+                std::path::Path::new("."),
+                Purpose::Simulate,
+            )
+            .unwrap()
+            .resolved
+        };
+        for p in presets::all() {
+            let text = show(p.name).unwrap();
+            let shown = resolve(format!("{text}{rest}"));
+            let preset = resolve(format!("preset = \"{}\"\n{rest}", p.name));
+            assert_eq!(
+                shown.airfoil,
+                AirfoilCfg::Shipped {
+                    name: p.polar.into()
+                }
+            );
+            assert_eq!(shown.airfoil, preset.airfoil, "{}", p.name);
+            assert_eq!(shown.rotor, preset.rotor, "{}", p.name);
+            let (head, alternative) = text.split_once("\n# The parametric alternative").unwrap();
+            let (_, head) = head.split_once("\n[airfoil]\n").unwrap();
+            assert!(head.contains("kind = \"shipped\""), "{head}");
+            let uncommented: String = alternative
+                .lines()
+                .skip(2)
+                .map(|l| format!("{}\n", l.strip_prefix("# ").unwrap()))
+                .collect();
+            let rotor = text.split_once("\n[airfoil]\n").unwrap().0;
+            let parametric = resolve(format!("{rotor}{uncommented}{rest}"));
+            assert_eq!(
+                parametric.airfoil,
+                AirfoilCfg::Parametric(parametric_cfg(&p.section)),
+                "{}",
+                p.name
+            );
+        }
+        assert!(list().contains("kind = \"parametric\""));
     }
 }

@@ -453,11 +453,13 @@ external_torque_nm = 1e6
 #[test]
 fn extreme_numbers_never_panic() {
     let tmp = TempDir::new().unwrap();
-    // Start from a resolved configuration (every key present) with schedules.
+    // Start from a resolved configuration (every key present) with schedules
+    // and the parametric section (whose numbers are replaced too).
     let base = write(
         tmp.path(),
         "base.toml",
         &BASE
+            .replace("[initial]", "[airfoil]\nkind = \"parametric\"\n\n[initial]")
             .replace("flap_deg = 3.0", "flap_deg = [3.0, 2.0, 1.0]\ninduced_velocity_m_s = 2.0")
             .replace(
                 "shaft_angle_deg = 4.0",
@@ -681,10 +683,14 @@ fn config_reference_doc_matches_help() {
 
 /// The 30 ft rotor at the paper's operating point for the steady commands:
 /// no duration; a narrow rotor-speed range around the autorotation (about
-/// 375 rpm) with few scan points, and a coarse azimuth step and quadrature
-/// (debug binary: keep it fast).
+/// 375 rpm with the §12 parametric section, pinned here: the shipped NACA 0015
+/// default autorotates near 411 rpm) with few scan points, and a coarse
+/// azimuth step and quadrature (debug binary: keep it fast).
 const STEADY: &str = r#"
 preset = "prototype-30ft"
+
+[airfoil]
+kind = "parametric"
 
 [numerics]
 step_deg = 5.0
@@ -1451,4 +1457,873 @@ fn shipped_steady_example_trims() {
     let dip = trim_json(&fig13, &tmp.path().join("fig13"), &["--rpm", "380"]);
     assert_eq!(dip["inputs"], json["inputs"]);
     assert_eq!(dip["trim"], json["trim"]);
+}
+
+// ---- shipped polars: the presets' default section --------------------------
+
+/// The `[airfoil]` table of a config.resolved.toml (or a --dry-run), as text.
+fn airfoil_table(resolved: &str) -> &str {
+    let start = resolved.find("\n[airfoil]\n").expect("an [airfoil] table") + 1;
+    let end = resolved[start + 1..]
+        .find("\n[")
+        .map_or(resolved.len(), |i| start + 1 + i);
+    &resolved[start..end]
+}
+
+/// `simulate CONFIG --dry-run`, checked to succeed; the resolved TOML.
+fn dry_run(config: &Path) -> String {
+    let o = autorotor(&["simulate", path_str(config), "--dry-run", "--quiet"]);
+    assert_ok(&o);
+    stdout(&o)
+}
+
+#[test]
+fn preset_without_airfoil_table_uses_its_shipped_polar() {
+    let tmp = TempDir::new().unwrap();
+    // BASE has no [airfoil] table: the 30 ft preset's NACA 0015 polar.
+    let config = write(tmp.path(), "base.toml", BASE);
+    let out = tmp.path().join("shipped");
+    assert_ok(&simulate(&config, &out));
+    check_outputs(&out, 3);
+    let resolved = fs::read_to_string(out.join("config.resolved.toml")).unwrap();
+    assert_eq!(
+        airfoil_table(&resolved),
+        "[airfoil]\nkind = \"shipped\"\nname = \"naca0015\"\n"
+    );
+    // The parametric section pinned: another run, written as such.
+    let pinned = write(
+        tmp.path(),
+        "pinned.toml",
+        &BASE.replace(
+            "[numerics]",
+            "[airfoil]\nkind = \"parametric\"\n\n[numerics]",
+        ),
+    );
+    let par = tmp.path().join("parametric");
+    assert_ok(&simulate(&pinned, &par));
+    let resolved_par = fs::read_to_string(par.join("config.resolved.toml")).unwrap();
+    assert!(
+        airfoil_table(&resolved_par).contains("kind = \"parametric\"\nlift_slope_per_rad = 5.73\n"),
+        "{resolved_par}"
+    );
+    assert_ne!(
+        fs::read(out.join("history.csv")).unwrap(),
+        fs::read(par.join("history.csv")).unwrap()
+    );
+    // Each preset names its own polar; without a preset the default stays parametric.
+    for (preset, polar) in [
+        ("model-3ft", "naca0012"),
+        ("lock-townend-6ft", "goe429"),
+        ("prototype-30ft", "naca0015"),
+    ] {
+        let c = write(
+            tmp.path(),
+            &format!("{preset}.toml"),
+            &BASE.replace("prototype-30ft", preset),
+        );
+        let table = dry_run(&c);
+        assert_eq!(
+            airfoil_table(&table),
+            format!("[airfoil]\nkind = \"shipped\"\nname = \"{polar}\"\n"),
+            "{preset}"
+        );
+    }
+    let custom = resolved
+        .replace("preset = \"prototype-30ft\"\n", "")
+        .replace("kind = \"shipped\"\nname = \"naca0015\"\n", "");
+    assert!(!custom.contains("preset ="));
+    let c = write(tmp.path(), "custom.toml", &custom);
+    assert!(airfoil_table(&dry_run(&c)).starts_with("[airfoil]\nkind = \"parametric\"\n"));
+    // The shipped NACA 0015 autorotates faster than the §12 section (about 411
+    // against 375 rpm): lower drag.
+    let steady = write(
+        tmp.path(),
+        "steady.toml",
+        &STEADY
+            .replace("[airfoil]\nkind = \"parametric\"\n", "")
+            .replace("min_rotor_speed_rpm = 330.0", "min_rotor_speed_rpm = 380.0")
+            .replace("max_rotor_speed_rpm = 430.0", "max_rotor_speed_rpm = 440.0"),
+    );
+    let free = trim_json(&steady, &tmp.path().join("trim"), &[]);
+    let rpm = num(&free["trim"]["rotor_speed_rpm"]);
+    assert!((400.0..420.0).contains(&rpm), "{rpm}");
+    let trimmed = fs::read_to_string(tmp.path().join("trim/config.resolved.toml")).unwrap();
+    assert!(trimmed.contains("kind = \"shipped\"\nname = \"naca0015\"\n"));
+}
+
+#[test]
+fn shipped_polars_are_named_in_any_spelling() {
+    let tmp = TempDir::new().unwrap();
+    let with = |name: &str| {
+        BASE.replace(
+            "[numerics]",
+            &format!("[airfoil]\nkind = \"shipped\"\nname = \"{name}\"\n\n[numerics]"),
+        )
+    };
+    let config = write(tmp.path(), "naca0012.toml", &with("NACA-0012"));
+    let out = tmp.path().join("out");
+    assert_ok(&simulate(&config, &out));
+    check_outputs(&out, 3);
+    let resolved = fs::read_to_string(out.join("config.resolved.toml")).unwrap();
+    assert_eq!(
+        airfoil_table(&resolved),
+        "[airfoil]\nkind = \"shipped\"\nname = \"naca0012\"\n"
+    );
+    // The written name reproduces the run byte for byte.
+    let again = write(tmp.path(), "again.toml", &resolved);
+    let out2 = tmp.path().join("again");
+    assert_ok(&simulate(&again, &out2));
+    for f in ["history.csv", "azimuth.csv", "summary.json"] {
+        assert_eq!(
+            fs::read(out.join(f)).unwrap(),
+            fs::read(out2.join(f)).unwrap(),
+            "{f}"
+        );
+    }
+    for (given, canonical) in [("Göttingen 429", "goe429"), ("naca_0015", "naca0015")] {
+        let c = write(tmp.path(), "alias.toml", &with(given));
+        assert!(
+            airfoil_table(&dry_run(&c)).contains(&format!("name = \"{canonical}\"")),
+            "{given}"
+        );
+    }
+}
+
+#[test]
+fn bad_shipped_airfoils_are_input_errors() {
+    let tmp = TempDir::new().unwrap();
+    let in_airfoil =
+        |lines: &str| BASE.replace("[numerics]", &format!("[airfoil]\n{lines}\n\n[numerics]"));
+    let line_of = |text: &str, needle: &str| {
+        1 + text
+            .lines()
+            .position(|l| l.starts_with(needle))
+            .unwrap_or_else(|| panic!("no `{needle}` in {text}"))
+    };
+    let resolved = dry_run(&write(tmp.path(), "base.toml", BASE));
+    let no_preset = resolved.replace("preset = \"prototype-30ft\"\n", "");
+    let cases: Vec<(&str, String, &str, Vec<&str>)> = vec![
+        (
+            "unknown name",
+            in_airfoil("kind = \"shipped\"\nname = \"naca0018\""),
+            "name = ",
+            vec!["airfoil.name", "naca0012, naca0015, goe429"],
+        ),
+        (
+            "name of another kind",
+            in_airfoil("kind = \"parametric\"\nname = \"naca0012\""),
+            "name = ",
+            vec!["airfoil.name", "does not apply to kind = \"parametric\""],
+        ),
+        (
+            "parametric key with the shipped default",
+            in_airfoil("cd0 = 0.01"),
+            "cd0 = ",
+            vec![
+                "airfoil.cd0",
+                "kind = \"shipped\"",
+                "set kind = \"parametric\"",
+            ],
+        ),
+        (
+            "shipped without a name or preset",
+            no_preset.replace("name = \"naca0015\"\n", ""),
+            "[airfoil]",
+            vec!["airfoil.name", "missing key"],
+        ),
+    ];
+    for (what, text, at, needles) in cases {
+        let config = write(tmp.path(), "bad.toml", &text);
+        let o = simulate(&config, &tmp.path().join("out"));
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{what}: exit code\n{err}");
+        let line = format!("(line {}", line_of(&text, at));
+        // The report wraps long lines behind a `│` margin: compare the words.
+        let words = err
+            .replace('│', " ")
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ");
+        for needle in needles.iter().chain([&line.as_str()]) {
+            assert!(
+                words.contains(needle),
+                "{what}: stderr lacks `{needle}`:\n{err}"
+            );
+        }
+        assert!(!err.contains("panicked"), "{what}: panic\n{err}");
+        if std::env::var_os("SHOW_ERRORS").is_some() {
+            eprintln!("=== {what}\n{err}");
+        }
+    }
+    // A shipped polar and extreme inputs: an answer, never a panic.
+    for (old, new) in [
+        ("rotor_speed_rpm = 380.0", "rotor_speed_rpm = 1e-300"),
+        ("rotor_speed_rpm = 380.0", "rotor_speed_rpm = -380.0"),
+        ("airspeed_m_s = 36.48", "airspeed_m_s = 1e300"),
+        ("airspeed_m_s = 36.48", "airspeed_m_s = 0.0"),
+        ("[rotor]", "[rotor]\nchord_m = 1e-300"),
+        ("[rotor]", "[rotor]\nradius_m = 99.0"),
+        ("[rotor]", "[atmosphere]\naltitude_m = 20000.0\n\n[rotor]"),
+        (
+            "[rotor]",
+            "[atmosphere]\ndensity_kg_m3 = 1e-300\nkinematic_viscosity_m2_s = 1.0\n\n[rotor]",
+        ),
+    ] {
+        let config = write(tmp.path(), "extreme.toml", &BASE.replace(old, new));
+        let o = simulate(&config, &tmp.path().join("extreme"));
+        assert!(
+            matches!(o.status.code(), Some(0..=2)),
+            "{new}: {}",
+            stderr(&o)
+        );
+        assert!(!stderr(&o).contains("panicked"), "{new}: {}", stderr(&o));
+    }
+}
+
+#[test]
+fn presets_show_blocks_simulate_like_the_presets() {
+    let tmp = TempDir::new().unwrap();
+    let rest =
+        "\n[numerics]\nsettle_revs = 1\nstep_deg = 2.0\n\n[initial]\nrotor_speed_rpm = 400.0\n\n\
+                [maneuver]\nduration_s = 0.05\nairspeed_m_s = 20.0\nshaft_angle_deg = 8.0\n\
+                collective_deg = 2.0\n";
+    for (preset, polar) in [
+        ("model-3ft", "naca0012"),
+        ("lock-townend-6ft", "goe429"),
+        ("prototype-30ft", "naca0015"),
+    ] {
+        let o = autorotor(&["presets", "--show", preset]);
+        assert_ok(&o);
+        let block = stdout(&o);
+        assert_eq!(
+            airfoil_table(&block).lines().take(3).collect::<Vec<_>>(),
+            [
+                "[airfoil]",
+                "kind = \"shipped\"",
+                &format!("name = \"{polar}\"")
+            ],
+            "{block}"
+        );
+        assert!(block.contains("# kind = \"parametric\""), "{block}");
+        let shown = write(
+            tmp.path(),
+            &format!("{preset}-shown.toml"),
+            &format!("{block}{rest}"),
+        );
+        let named = write(
+            tmp.path(),
+            &format!("{preset}-named.toml"),
+            &format!("preset = \"{preset}\"\n{rest}"),
+        );
+        let (a, b) = (
+            tmp.path().join(format!("{preset}-a")),
+            tmp.path().join(format!("{preset}-b")),
+        );
+        assert_ok(&simulate(&shown, &a));
+        assert_ok(&simulate(&named, &b));
+        let resolved = fs::read_to_string(a.join("config.resolved.toml")).unwrap();
+        assert!(resolved.contains(&format!("kind = \"shipped\"\nname = \"{polar}\"\n")));
+        for f in ["history.csv", "azimuth.csv"] {
+            assert_eq!(
+                fs::read(a.join(f)).unwrap(),
+                fs::read(b.join(f)).unwrap(),
+                "{preset}: {f} of the --show block differs from the preset's"
+            );
+        }
+        let o = autorotor(&["presets"]);
+        assert!(
+            stdout(&o).contains(&format!("kind = \"shipped\", name = \"{polar}\"")),
+            "{}",
+            stdout(&o)
+        );
+    }
+}
+
+// ---- airfoil commands: show, convert, extend, plot --------------------------
+
+/// `autorotor airfoil ARGS…`.
+fn airfoil(args: &[&str]) -> Output {
+    autorotor(&[&["airfoil"][..], args].concat())
+}
+
+/// An input error: exit code 2, `needle` in the message, no panic.
+fn assert_input_error(o: &Output, needle: &str, what: &str) {
+    let err = stderr(o);
+    // miette wraps long messages: compare the words, without its gutter.
+    let words = err
+        .replace('│', " ")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
+    assert_eq!(o.status.code(), Some(2), "{what}: exit code\n{err}");
+    assert!(
+        words.contains(needle),
+        "{what}: stderr lacks `{needle}`:\n{err}"
+    );
+    assert!(!err.contains("panicked"), "{what}: panic\n{err}");
+    if std::env::var_os("SHOW_ERRORS").is_some() {
+        eprintln!("=== {what}\n{err}");
+    }
+}
+
+/// The rows (α, cl, cd, cm) at Reynolds number `re` of a polar CSV with a `re` column.
+fn polar_rows(text: &str, re: f64) -> Vec<[f64; 4]> {
+    let mut lines = text
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).expect(name);
+    let (i_re, i_a, i_cl, i_cd, i_cm) =
+        (col("re"), col("alpha_deg"), col("cl"), col("cd"), col("cm"));
+    lines
+        .map(|l| {
+            l.split(',')
+                .map(|c| c.parse::<f64>().unwrap())
+                .collect::<Vec<_>>()
+        })
+        .filter(|v| (v[i_re] - re).abs() <= 1e-9 * re)
+        .map(|v| [v[i_a], v[i_cl], v[i_cd], v[i_cm]])
+        .collect()
+}
+
+fn assert_rows_close(a: &[[f64; 4]], b: &[[f64; 4]], tol: f64, what: &str) {
+    assert_eq!(a.len(), b.len(), "{what}: row count");
+    assert!(!a.is_empty(), "{what}: no rows");
+    for (x, y) in a.iter().zip(b) {
+        assert!((x[0] - y[0]).abs() < 1e-9, "{what}: α {} vs {}", x[0], y[0]);
+        for k in 1..4 {
+            assert!(
+                (x[k] - y[k]).abs() <= tol,
+                "{what}: at α = {}: {x:?} vs {y:?}",
+                x[0]
+            );
+        }
+    }
+}
+
+const ATTACHED: &str = "tests/fixtures/attached_polar.csv";
+
+#[test]
+fn airfoil_show_summarises_sections_and_reports_bad_files() {
+    let o = airfoil(&["show", "naca0015"]);
+    assert_ok(&o);
+    let text = stdout(&o);
+    assert!(
+        text.contains("Reynolds numbers: 5e4, 1e5, 2e5, 3.6e5, 7e5, 1e6, 2e6, 5e6, 1e7"),
+        "{text}"
+    );
+    assert!(
+        text.contains("lift slope [1/rad]") && text.contains("360° table"),
+        "{text}"
+    );
+    // The attached-flow row at Re = 10⁶: a lift slope near 2π, stall in the high teens.
+    let row: Vec<&str> = text
+        .lines()
+        .find(|l| l.split_whitespace().next() == Some("1e6"))
+        .expect("a row for Re 1e6")
+        .split_whitespace()
+        .collect();
+    let slope: f64 = row[1].parse().unwrap();
+    let stall: f64 = row[4].parse().unwrap();
+    assert!((5.5..7.0).contains(&slope), "{slope}");
+    assert!((14.0..20.0).contains(&stall), "{stall}");
+
+    // One Re, interpolated between two of the table's.
+    let o = airfoil(&["show", "naca0015", "--re", "3e6"]);
+    assert_ok(&o);
+    assert!(
+        stdout(&o).contains("Reynolds numbers: 3e6 (1 polar of the 9"),
+        "{}",
+        stdout(&o)
+    );
+
+    // Other formats: XFOIL (attached only), C81 (Re given), AeroDyn.
+    let fixtures = Path::new(ROOT).join("crates/autorotor-core/tests/fixtures/airfoils");
+    let xfoil = fixtures.join("naca0012_re1e6.xfoil");
+    let o = airfoil(&["show", path_str(&xfoil)]);
+    assert_ok(&o);
+    assert!(stdout(&o).contains("attached flow only"), "{}", stdout(&o));
+    assert!(
+        stdout(&o).contains("Calculated polar for: NACA 0012"),
+        "{}",
+        stdout(&o)
+    );
+    let c81 = fixtures.join("two_mach.c81");
+    let o = airfoil(&["show", path_str(&c81), "--re", "2e6", "--mach", "0.5"]);
+    assert_ok(&o);
+    assert!(stdout(&o).contains("Mach 0.5 column"), "{}", stdout(&o));
+    assert_ok(&airfoil(&[
+        "show",
+        path_str(&fixtures.join("two_tables.aerodyn.dat")),
+    ]));
+
+    // Bad input: exit code 2, the line of a malformed file, the flag that is missing.
+    let tmp = TempDir::new().unwrap();
+    let bad = write(
+        tmp.path(),
+        "bad.csv",
+        "alpha_deg,cl,cd\n0,0,0.01\n90,x,1.0\n180,0,0.02\n",
+    );
+    let o = airfoil(&["show", path_str(&bad), "--re", "1e6"]);
+    assert_input_error(&o, "line 3", "malformed CSV");
+    assert!(
+        stderr(&o).contains("bad.csv") && stderr(&o).contains("'x'"),
+        "{}",
+        stderr(&o)
+    );
+    let bad_ad = write(
+        tmp.path(),
+        "bad.dat",
+        "\"DEFAULT\" InterpOrd\n1 NumTabs\n1.0 Re\n3 NumAlf\n-180 0 0.02\n0 0 0.01\n",
+    );
+    assert_input_error(
+        &airfoil(&["show", path_str(&bad_ad)]),
+        "line 7",
+        "short AeroDyn",
+    );
+    assert_input_error(
+        &airfoil(&["show", path_str(&bad)]),
+        "--re",
+        "CSV without Re",
+    );
+    assert_input_error(
+        &airfoil(&["show", path_str(&c81)]),
+        "--re",
+        "C81 without Re",
+    );
+    assert_input_error(&airfoil(&["show", "naca0018"]), "naca0012", "unknown name");
+    assert_input_error(
+        &airfoil(&["show", "naca0015", "--re", "2e7"]),
+        "outside the table's range",
+        "Re out of range",
+    );
+    assert_input_error(
+        &airfoil(&["show", ATTACHED, "--re", "5e5", "--mach", "0.3"]),
+        "--mach",
+        "--mach on a CSV",
+    );
+    let txt = write(tmp.path(), "polar.txt", "some text\n");
+    assert_input_error(
+        &airfoil(&["show", path_str(&txt)]),
+        "--format",
+        "unknown format",
+    );
+    assert_input_error(
+        &airfoil(&["show", "naca0015", "--re", "0"]),
+        "--re",
+        "bad --re",
+    );
+    for args in [&["airfoil", "--help"][..], &["airfoil", "plot", "--help"]] {
+        let o = autorotor(args);
+        assert_ok(&o);
+        assert!(stdout(&o).contains("Exit codes"), "{args:?}");
+    }
+}
+
+#[test]
+fn airfoil_convert_round_trips() {
+    let tmp = TempDir::new().unwrap();
+    let p = |name: &str| tmp.path().join(name);
+    // Shipped NACA 0012 → AeroDyn → CSV: the original polars, number for number.
+    assert_ok(&airfoil(&[
+        "convert",
+        "naca0012",
+        "--to",
+        "aerodyn",
+        "--out",
+        path_str(&p("n12.dat")),
+    ]));
+    let o = airfoil(&[
+        "convert",
+        path_str(&p("n12.dat")),
+        "--to",
+        "csv",
+        "--out",
+        path_str(&p("n12.csv")),
+    ]);
+    assert_ok(&o);
+    assert!(stdout(&o).contains("9 polars"), "{}", stdout(&o));
+    let shipped = fs::read_to_string(
+        Path::new(ROOT).join("crates/autorotor-core/data/airfoils/naca0012.csv"),
+    )
+    .unwrap();
+    let back = fs::read_to_string(p("n12.csv")).unwrap();
+    assert!(
+        back.contains("the shipped section naca0012"),
+        "provenance kept"
+    );
+    for re in [5e4, 1e6, 1e7] {
+        assert_rows_close(
+            &polar_rows(&back, re),
+            &polar_rows(&shipped, re),
+            1e-12,
+            "via AeroDyn",
+        );
+    }
+
+    // One Re as CSV → C81 → CSV: equal within C81's printed precision (4 decimals).
+    assert_ok(&airfoil(&[
+        "convert",
+        "naca0012",
+        "--re",
+        "1e6",
+        "--to",
+        "csv",
+        "--out",
+        path_str(&p("one.csv")),
+    ]));
+    assert_ok(&airfoil(&[
+        "convert",
+        path_str(&p("one.csv")),
+        "--to",
+        "c81",
+        "--out",
+        path_str(&p("one.c81")),
+    ]));
+    let c81 = fs::read_to_string(p("one.c81")).unwrap();
+    // The title: the input's name and the Reynolds number (C81 has no Re field).
+    assert!(c81.starts_with("one RE=1e6 "), "{}", &c81[..80]);
+    assert_ok(&airfoil(&[
+        "convert",
+        path_str(&p("one.c81")),
+        "--re",
+        "1e6",
+        "--to",
+        "csv",
+        "--out",
+        path_str(&p("c81.csv")),
+    ]));
+    let one = fs::read_to_string(p("one.csv")).unwrap();
+    let via = fs::read_to_string(p("c81.csv")).unwrap();
+    assert_rows_close(
+        &polar_rows(&via, 1e6),
+        &polar_rows(&one, 1e6),
+        5e-5 + 1e-12,
+        "via C81",
+    );
+
+    // C81 holds one Re; a partial polar needs --extend; the input is never overwritten.
+    assert_input_error(
+        &airfoil(&[
+            "convert",
+            "naca0012",
+            "--to",
+            "c81",
+            "--out",
+            path_str(&p("x.c81")),
+        ]),
+        "--re",
+        "C81 from 9 Re",
+    );
+    let out = p("attached.dat");
+    assert_input_error(
+        &airfoil(&[
+            "convert",
+            ATTACHED,
+            "--re",
+            "5e5",
+            "--to",
+            "aerodyn",
+            "--out",
+            path_str(&out),
+        ]),
+        "--extend",
+        "partial polar to AeroDyn",
+    );
+    assert!(!out.exists());
+    assert_input_error(
+        &airfoil(&[
+            "convert",
+            "naca0012",
+            "--to",
+            "csv",
+            "--cd-max",
+            "1.8",
+            "--out",
+            path_str(&out),
+        ]),
+        "--extend",
+        "extension option without --extend",
+    );
+    assert_input_error(
+        &airfoil(&[
+            "convert",
+            path_str(&p("one.csv")),
+            "--to",
+            "csv",
+            "--out",
+            path_str(&p("one.csv")),
+        ]),
+        "input file",
+        "overwriting the input",
+    );
+    let o = airfoil(&[
+        "convert",
+        ATTACHED,
+        "--re",
+        "5e5",
+        "--to",
+        "aerodyn",
+        "--extend",
+        "--out",
+        path_str(&out),
+    ]);
+    assert_ok(&o);
+    assert!(
+        stdout(&o).contains("stall -13°") && stdout(&o).contains("14°"),
+        "{}",
+        stdout(&o)
+    );
+    let o = airfoil(&["show", path_str(&out)]);
+    assert_ok(&o);
+    assert!(stdout(&o).contains("360° table"), "{}", stdout(&o));
+}
+
+#[test]
+fn airfoil_extend_makes_a_full_table() {
+    let tmp = TempDir::new().unwrap();
+    let o = airfoil(&["show", ATTACHED, "--re", "5e5"]);
+    assert_ok(&o);
+    assert!(stdout(&o).contains("attached flow only"), "{}", stdout(&o));
+
+    let ext = tmp.path().join("out/extended.csv");
+    let o = airfoil(&["extend", ATTACHED, "--re", "5e5", "--out", path_str(&ext)]);
+    assert_ok(&o);
+    assert!(
+        stdout(&o).contains("Re 5e5: stall -13° (cl -1.16) and 14° (cl 1.26)"),
+        "{}",
+        stdout(&o)
+    );
+    let text = fs::read_to_string(&ext).unwrap();
+    assert!(text.starts_with("# "), "provenance header");
+    assert!(text.contains("\nre,alpha_deg,cl,cd,cm\n"), "our CSV");
+    // It loads as a full table: `show` says so, with the flat-plate values.
+    let o = airfoil(&["show", path_str(&ext)]);
+    assert_ok(&o);
+    let summary = stdout(&o);
+    assert!(
+        summary.contains("-180° … 180°") && summary.contains("360° table"),
+        "{summary}"
+    );
+    let deep = summary
+        .lines()
+        .rev()
+        .find(|l| l.trim_start().starts_with("5e5"))
+        .unwrap()
+        .to_string();
+    assert!(
+        deep.split_whitespace().nth(1) == Some("2.000"),
+        "cd(90°): {deep}"
+    );
+    // The attached data are kept: the same rows between the stall angles.
+    let rows = polar_rows(&text, 5e5);
+    let at = |a: f64| rows.iter().find(|r| (r[0] - a).abs() < 1e-9).unwrap();
+    assert_eq!(at(4.0)[1], 0.42);
+    assert_eq!(at(-12.5)[2], 0.01431);
+
+    // Options, the XFOIL fixture, and refusals.
+    let o = airfoil(&[
+        "extend",
+        ATTACHED,
+        "--re",
+        "5e5",
+        "--cd-max",
+        "1.8",
+        "--flat-plate-deg",
+        "90",
+        "--stall-deg",
+        "-12:12",
+        "--out",
+        path_str(&ext),
+    ]);
+    assert_ok(&o);
+    let o = airfoil(&["show", path_str(&ext)]);
+    assert!(stdout(&o).contains("1.800"), "{}", stdout(&o));
+    let xfoil =
+        Path::new(ROOT).join("crates/autorotor-core/tests/fixtures/airfoils/naca0012_re1e6.xfoil");
+    assert_ok(&airfoil(&[
+        "extend",
+        path_str(&xfoil),
+        "--out",
+        path_str(&tmp.path().join("x.csv")),
+    ]));
+    assert_input_error(
+        &airfoil(&[
+            "extend",
+            "naca0012",
+            "--out",
+            path_str(&tmp.path().join("n.csv")),
+        ]),
+        "--attached-range-deg",
+        "extending a 360° table",
+    );
+    assert_ok(&airfoil(&[
+        "extend",
+        "naca0012",
+        "--re",
+        "1e6",
+        "--attached-range-deg",
+        "-15:15",
+        "--out",
+        path_str(&tmp.path().join("n.csv")),
+    ]));
+    assert_input_error(
+        &airfoil(&[
+            "extend",
+            ATTACHED,
+            "--re",
+            "5e5",
+            "--out",
+            path_str(&tmp.path().join("e.dat")),
+        ]),
+        "*.csv",
+        "extend to a non-CSV name",
+    );
+    assert_input_error(
+        &airfoil(&[
+            "extend",
+            ATTACHED,
+            "--re",
+            "5e5",
+            "--stall-deg",
+            "-40:40",
+            "--out",
+            path_str(&ext),
+        ]),
+        "stall",
+        "stall outside the data",
+    );
+}
+
+#[test]
+fn airfoil_plot_writes_png_svg_and_the_csv_behind_them() {
+    let tmp = TempDir::new().unwrap();
+    let p = |name: &str| tmp.path().join(name);
+    for name in ["a.png", "b.png"] {
+        let o = airfoil(&["plot", "naca0015", "--out", path_str(&p(name))]);
+        assert_ok(&o);
+        assert!(
+            stdout(&o).contains("Re 5e4, 3.6e5, 1e6, 1e7"),
+            "{}",
+            stdout(&o)
+        );
+    }
+    let png = fs::read(p("a.png")).unwrap();
+    assert!(png.len() > 10_000);
+    assert!(png.starts_with(b"\x89PNG\r\n\x1a\n"));
+    assert_eq!(
+        png,
+        fs::read(p("b.png")).unwrap(),
+        "PNG differs between runs"
+    );
+    let csv = fs::read_to_string(p("a.csv")).unwrap();
+    assert_eq!(
+        csv,
+        fs::read_to_string(p("b.csv")).unwrap(),
+        "CSV differs between runs"
+    );
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(header[0], "alpha_deg");
+    assert_eq!(header.len(), 1 + 2 * 4);
+    assert!(
+        header[1..]
+            .iter()
+            .all(|c| c.starts_with("cl_re_") || c.starts_with("cd_re_")),
+        "{header:?}"
+    );
+    assert!(header.contains(&"cd_re_3.6e5"));
+    assert_no_nan_or_inf(&csv, "plot CSV");
+    let lines: Vec<&str> = csv.lines().collect();
+    assert!(lines[1].starts_with("-180,") && lines.last().unwrap().starts_with("180,"));
+    assert!(lines.iter().all(|l| l.split(',').count() == header.len()));
+
+    // SVG, chosen Reynolds numbers (one interpolated) and a range.
+    for name in ["s.svg", "t.svg"] {
+        assert_ok(&airfoil(&[
+            "plot",
+            "naca0015",
+            "--re",
+            "1e6,3e6",
+            "--range",
+            "-20:20",
+            "--out",
+            path_str(&p(name)),
+        ]));
+    }
+    let svg = fs::read_to_string(p("s.svg")).unwrap();
+    assert!(svg.starts_with("<svg"));
+    for label in [
+        "NACA 0015",
+        "angle of attack α [deg]",
+        "lift coefficient c_l",
+        "drag coefficient c_d",
+        "Re = 3 × 10⁶",
+    ] {
+        assert!(svg.contains(label), "SVG lacks `{label}`");
+    }
+    assert_eq!(
+        svg,
+        fs::read_to_string(p("t.svg")).unwrap(),
+        "SVG differs between runs"
+    );
+    let csv = fs::read_to_string(p("s.csv")).unwrap();
+    assert!(
+        csv.starts_with("alpha_deg,cl_re_1e6,cd_re_1e6,cl_re_3e6,cd_re_3e6\n-20,"),
+        "{csv}"
+    );
+    assert!(csv.trim_end().lines().last().unwrap().starts_with("20,"));
+
+    // A file with one polar; refusals.
+    assert_ok(&airfoil(&[
+        "plot",
+        ATTACHED,
+        "--re",
+        "5e5",
+        "--out",
+        path_str(&p("att.png")),
+    ]));
+    assert_input_error(
+        &airfoil(&["plot", "naca0015", "--out", path_str(&p("x.jpg"))]),
+        "PNG or SVG",
+        "jpg",
+    );
+    assert_input_error(
+        &airfoil(&[
+            "plot",
+            "naca0015",
+            "--range",
+            "30:10",
+            "--out",
+            path_str(&p("r.png")),
+        ]),
+        "--range",
+        "reversed range",
+    );
+    assert_input_error(
+        &airfoil(&[
+            "plot",
+            ATTACHED,
+            "--re",
+            "5e5,1e6",
+            "--out",
+            path_str(&p("two.png")),
+        ]),
+        "one --re",
+        "two Re for a file without Re",
+    );
+    let copy = p("att2.csv");
+    fs::copy(Path::new(ROOT).join(ATTACHED), &copy).unwrap();
+    assert_input_error(
+        &airfoil(&[
+            "plot",
+            path_str(&copy),
+            "--re",
+            "5e5",
+            "--out",
+            path_str(&p("att2.png")),
+        ]),
+        "input file",
+        "CSV beside the plot over the input",
+    );
+    assert!(!p("att2.png").exists());
 }

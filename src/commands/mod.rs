@@ -2,8 +2,10 @@
 //! ([`curve`]). Each reads the configuration for the steady purpose, prints a
 //! readable report and, with `--out DIR`, writes its JSON/CSV files and
 //! `config.resolved.toml` (running the same command on that file reproduces
-//! the files byte for byte).
+//! the files byte for byte). `airfoil` ([`airfoil`]) looks at, converts,
+//! extends and plots airfoil section data.
 
+pub mod airfoil;
 pub mod curve;
 pub mod trim;
 

@@ -6,7 +6,9 @@ use std::f64::consts::PI;
 use std::path::Path;
 
 use autorotor_core::aero::{AeroModel, Kinematics as CoreKinematics};
-use autorotor_core::airfoil::{csv, AirfoilError, AirfoilTable, ParametricAirfoil, Section};
+use autorotor_core::airfoil::{
+    csv, shipped, AirfoilError, AirfoilTable, ParametricAirfoil, Section,
+};
 use autorotor_core::atmosphere::Atmosphere;
 use autorotor_core::dynamics::{
     FlapEquation as CoreFlap, Maneuver, ModelOptions, RotorModel,
@@ -98,6 +100,7 @@ pub fn core_rotor(res: &Resolved) -> Rotor {
 pub fn model(res: &Resolved, src: &ConfigSource) -> Result<RotorModel, ConfigError> {
     let rotor = core_rotor(res);
     let aero = match &res.airfoil {
+        AirfoilCfg::Shipped { name } => AeroModel::Section(shipped_section(name, src)?),
         AirfoilCfg::Parametric(p) => AeroModel::Section(Section::Parametric(ParametricAirfoil {
             lift_slope_per_rad: p.lift_slope_per_rad,
             stall_rad: deg_to_rad(p.stall_deg),
@@ -296,6 +299,31 @@ fn check_run_length(
         ));
     }
     Ok(())
+}
+
+/// The shipped polar `name` (checked when resolving) as a section.
+fn shipped_section(name: &str, src: &ConfigSource) -> Result<Section, ConfigError> {
+    let at = |what: String| {
+        ConfigError::at(
+            src,
+            src.value_span("airfoil.name")
+                .or_else(|| src.value_span("preset"))
+                .or(Some(0..0)),
+            "airfoil.name",
+            what,
+            "this airfoil",
+        )
+    };
+    match shipped::section(name) {
+        Some(Ok(section)) => Ok(section),
+        Some(Err(e)) => Err(at(format!("the shipped airfoil is not usable: {e}"))),
+        None => Err(
+            at(format!("no shipped airfoil \"{name}\"")).with_help(format!(
+                "the shipped airfoils are: {}",
+                shipped::names().join(", ")
+            )),
+        ),
+    }
 }
 
 /// Load and combine the polar files into one table.

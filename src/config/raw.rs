@@ -63,12 +63,13 @@ pub enum Rotation {
     Cw,
 }
 
-/// `[airfoil]`: one struct for the three kinds; keys that do not belong to
+/// `[airfoil]`: one struct for the four kinds; keys that do not belong to
 /// the chosen kind are rejected in [`super::resolve`].
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawAirfoil {
     pub kind: Option<AirfoilKind>,
+    pub name: Option<String>,
     pub lift_slope_per_rad: Option<f64>,
     pub stall_deg: Option<f64>,
     pub cd0: Option<f64>,
@@ -84,6 +85,7 @@ pub struct RawAirfoil {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum AirfoilKind {
+    Shipped,
     Parametric,
     Table,
     Linear,

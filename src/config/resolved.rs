@@ -60,6 +60,10 @@ pub struct StopsCfg {
 /// `[airfoil]`.
 #[derive(Clone, Debug, PartialEq)]
 pub enum AirfoilCfg {
+    /// A shipped polar (`autorotor_core::airfoil::shipped`), by canonical name.
+    Shipped {
+        name: String,
+    },
     Parametric(ParametricCfg),
     Table {
         files: Vec<AirfoilFileCfg>,
@@ -346,6 +350,10 @@ impl AirfoilCfg {
     fn write(&self, w: &mut TomlWriter) {
         w.table("airfoil");
         match self {
+            AirfoilCfg::Shipped { name } => {
+                w.string("kind", "shipped");
+                w.string("name", name);
+            }
             AirfoilCfg::Parametric(p) => {
                 w.string("kind", "parametric");
                 w.float("lift_slope_per_rad", p.lift_slope_per_rad);
@@ -389,6 +397,13 @@ pub fn rotor_and_airfoil_toml(header: &str, rotor: &RotorCfg, airfoil: &AirfoilC
     let mut w = TomlWriter::default();
     w.comment(header);
     rotor.write(&mut w);
+    airfoil.write(&mut w);
+    w.out
+}
+
+/// An `[airfoil]` table alone.
+pub fn airfoil_toml(airfoil: &AirfoilCfg) -> String {
+    let mut w = TomlWriter::default();
     airfoil.write(&mut w);
     w.out
 }

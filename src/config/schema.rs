@@ -54,13 +54,14 @@ pub const KEYS: &[KeyInfo] = &[
     k("rotor.flap_stop_down_deg", "lower (droop) flap stop", "deg", "≥ −90° and < 0°", "the preset's; required when the stops are on"),
     k("rotor.flap_stop_stiffness_nm_rad", "flap-stop contact stiffness", "N·m/rad", "> 0", "the preset's, else I_h·(8·Ω0)² with Ω0 = max(|initial rotor speed|, Ω_min)"),
     k("rotor.flap_stop_damping_nm_s_rad", "flap-stop contact damping", "N·m·s/rad", "≥ 0", "the preset's, else 2·0.5·I_h·8·Ω0"),
-    k("airfoil.kind", "section model", "", "\"parametric\", \"table\" or \"linear\"", "\"parametric\""),
-    k("airfoil.lift_slope_per_rad", "lift-curve slope a", "1/rad", "> 0 and ≤ 20 /rad", "the preset's section, else 5.73"),
-    k("airfoil.stall_deg", "stall angle of the parametric section", "deg", "> 0° and ≤ 90°", "the preset's section, else 0.26 rad = 14.897°"),
-    k("airfoil.cd0", "drag polar constant term c_d0", "", "≥ 0 and ≤ 2", "the preset's section, else 0.0087"),
-    k("airfoil.cd1_per_rad", "drag polar coefficient of |α|", "1/rad", "|c_d1| ≤ 100 /rad", "the preset's section, else −0.0216"),
-    k("airfoil.cd2_per_rad2", "drag polar coefficient of α²", "1/rad²", "|c_d2| ≤ 100 /rad²", "the preset's section, else 0.4"),
-    k("airfoil.cd90", "flat-plate drag coefficient at 90°", "", "≥ 0 and ≤ 10", "the preset's section, else 2.0"),
+    k("airfoil.kind", "section model: a shipped 360° polar, the parametric section, polar files or linear aerodynamics", "", "\"shipped\", \"parametric\", \"table\" or \"linear\"", "\"shipped\" (the preset's polar) with a preset, else \"parametric\""),
+    k("airfoil.name", "shipped 360° polar of kind = \"shipped\" (NeuralFoil + post-stall model, Re 5·10⁴–10⁷)", "", "naca0012, naca0015 or goe429 (case, blanks, `-`, `_` and `.` ignored)", "the preset's: naca0012 (model-3ft), goe429 (lock-townend-6ft), naca0015 (prototype-30ft); required without a preset"),
+    k("airfoil.lift_slope_per_rad", "lift-curve slope a", "1/rad", "> 0 and ≤ 20 /rad", "the preset's parametric section, else 5.73"),
+    k("airfoil.stall_deg", "stall angle of the parametric section", "deg", "> 0° and ≤ 90°", "the preset's parametric section, else 0.26 rad = 14.897°"),
+    k("airfoil.cd0", "drag polar constant term c_d0", "", "≥ 0 and ≤ 2", "the preset's parametric section, else 0.0087"),
+    k("airfoil.cd1_per_rad", "drag polar coefficient of |α|", "1/rad", "|c_d1| ≤ 100 /rad", "the preset's parametric section, else −0.0216"),
+    k("airfoil.cd2_per_rad2", "drag polar coefficient of α²", "1/rad²", "|c_d2| ≤ 100 /rad²", "the preset's parametric section, else 0.4"),
+    k("airfoil.cd90", "flat-plate drag coefficient at 90°", "", "≥ 0 and ≤ 10", "the preset's parametric section, else 2.0"),
     k("airfoil.files", "polar CSV files", "", "a non-empty array of { path = \"…\", re = … }", "required with kind = \"table\""),
     k("airfoil.files.path", "polar CSV file, relative to the config file's directory", "", "an existing, readable file", "required"),
     k("airfoil.files.re", "Reynolds number of the file's polar (omit when the file has a `re` column)", "", "> 0", "the file's `re` column"),
@@ -126,6 +127,7 @@ const OTHER_KEYS: &[&str] = &[
     "rotor.rotation",
     "rotor.flap_stops",
     "airfoil.kind",
+    "airfoil.name",
     "airfoil.files",
     "airfoil.files.path",
     "airfoil.files.re",
@@ -336,5 +338,26 @@ mod tests {
         assert_eq!(value_kind("maneuver.duration_s.dip.base"), None);
         assert!(numeric_keys().any(|k| k == "equilibria.points"));
         assert!(!numeric_keys().any(|k| k == "preset"));
+        assert_eq!(value_kind("airfoil.name"), Some(ValueKind::Other));
+    }
+
+    /// The airfoil.name entry lists the shipped polars and each preset's.
+    #[test]
+    fn shipped_names_are_documented() {
+        let name = info("airfoil.name").unwrap();
+        for n in autorotor_core::airfoil::shipped::names() {
+            assert!(name.range.contains(n), "{n}");
+        }
+        for p in autorotor_core::presets::all() {
+            assert!(
+                name.default.contains(&format!("{} ({})", p.polar, p.name)),
+                "{}",
+                p.name
+            );
+        }
+        let preset = info("preset").unwrap();
+        for n in autorotor_core::presets::names() {
+            assert!(preset.range.contains(n), "{n}");
+        }
     }
 }

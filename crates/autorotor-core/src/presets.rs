@@ -11,10 +11,18 @@
 //! - **30 ft prototype** (Table 5): self-consistent.
 //!
 //! Blade masses follow the uniform-blade relation $M_b = 3I_h/L_b^2$ (they enter
-//! only the small $M_be^2$ and $lM_be$ terms). Sections are parametric
-//! placeholders until the shipped polars land (see each preset's note).
+//! only the small $M_be^2$ and $lM_be$ terms).
+//!
+//! Sections: each preset names its **shipped polar** ([`Preset::polar`], a
+//! 360° multi-Re table of [`crate::airfoil::shipped`]; [`Preset::shipped_section`]
+//! loads it), the section a configuration with the preset uses by default:
+//! `naca0012` (3 ft model), `goe429` (6 ft model), `naca0015` (30 ft prototype).
+//! [`Preset::section`] is the parametric alternative: a = 5.73/rad, stall 11° and
+//! the paper's c_d0,min = 0.016 (3 ft), the equations.md §12 polar with
+//! c_d0 = 0.012 (6 ft) and the §12 NACA 0015-like polar itself (30 ft), the
+//! section of §12's reference runs and of the core's tests.
 
-use crate::airfoil::ParametricAirfoil;
+use crate::airfoil::{shipped, AirfoilError, ParametricAirfoil, Section};
 use crate::rotor::{FlapStops, Rotation, Rotor};
 use crate::units::{deg_to_rad, KG_M2_PER_SLUG_FT2, M_PER_FT, M_PER_IN, NM_PER_FT_LBF};
 
@@ -25,7 +33,13 @@ pub struct Preset {
     pub title: &'static str,
     pub source: &'static str,
     pub rotor: Rotor,
+    /// Canonical name of the shipped polar of the rotor's section
+    /// ([`crate::airfoil::shipped`]): the default section of a preset.
+    pub polar: &'static str,
+    /// The parametric alternative to [`Preset::polar`] (equations.md §12): the
+    /// section of §12's reference runs and of the core's tests.
     pub section: ParametricAirfoil,
+    /// The section in words: the shipped default and the parametric alternative.
     pub section_note: &'static str,
     /// Flags on the paper's data and how they were resolved (equations.md §11).
     pub data_notes: &'static [&'static str],
@@ -68,6 +82,19 @@ fn rotor(
     r
 }
 
+impl Preset {
+    /// The shipped polar [`Preset::polar`] as an engine section (parsed once
+    /// per process, then cloned).
+    pub fn shipped_section(&self) -> Result<Section, AirfoilError> {
+        shipped::section(self.polar).unwrap_or_else(|| {
+            Err(AirfoilError::Invalid {
+                source_name: format!("preset {}", self.name),
+                message: format!("no shipped airfoil \"{}\"", self.polar),
+            })
+        })
+    }
+}
+
 /// All presets, in the paper's order.
 pub fn all() -> Vec<Preset> {
     let model_3ft = {
@@ -94,6 +121,7 @@ pub fn all() -> Vec<Preset> {
             title: "3 ft diameter wind-tunnel model, UMass Lowell (Table 2)",
             source: "Niemi & Gowda 2011, Table 2; equations.md §11",
             rotor: r,
+            polar: "naca0012",
             section: ParametricAirfoil {
                 lift_slope_per_rad: 5.73,
                 stall_rad: deg_to_rad(11.0),
@@ -102,8 +130,8 @@ pub fn all() -> Vec<Preset> {
                 cd2_per_rad2: 0.4,
                 cd90: 2.0,
             },
-            section_note:
-                "NACA 0012 at Re 1-3e5: parametric placeholder with the paper's cd0,min = 0.016",
+            section_note: "NACA 0012 at Re 1-3e5; default: shipped NeuralFoil polar naca0012; \
+                           parametric alternative: a = 5.73/rad, stall 11°, the paper's cd0,min = 0.016",
             data_notes: &[
                 "Table 2 gives the flap inertia as 0.00588 \"slug-ft\": read as slug·ft² (dimensions, Lock number)",
                 "polar inertia not given: blades' own b·J(0) plus 10 % for the hub (the 6 ft rotor's share)",
@@ -128,11 +156,13 @@ pub fn all() -> Vec<Preset> {
             0.118 * KG_M2_PER_SLUG_FT2,
             Some(0.63 * KG_M2_PER_SLUG_FT2),
         ),
+        polar: "goe429",
         section: ParametricAirfoil {
             cd0: 0.012,
             ..ParametricAirfoil::default()
         },
-        section_note: "Goettingen 429 (mod.): symmetric placeholder, the equations.md §12 polar with cd0 = 0.012",
+        section_note: "Goettingen 429 (mod.); default: shipped NeuralFoil polar goe429; \
+                       parametric alternative: the equations.md §12 polar with cd0 = 0.012",
         data_notes: &["I_h is 8.5 % below the uniform-blade value from W·d_CM (root fittings or estimates); used as tabulated"],
         collective_rad: deg_to_rad(3.0),
         operating_point: "V = 32 ft/s (9.75 m/s), shaft angle 17.5 deg, theta0 = 3 deg, from 76 rad/s",
@@ -151,8 +181,10 @@ pub fn all() -> Vec<Preset> {
             90.0 * KG_M2_PER_SLUG_FT2,
             Some(300.0 * KG_M2_PER_SLUG_FT2),
         ),
+        polar: "naca0015",
         section: ParametricAirfoil::default(),
-        section_note: "NACA 0015-like parametric section of equations.md §12 (cd = 0.0087 - 0.0216|a| + 0.4a^2)",
+        section_note: "NACA 0015; default: shipped NeuralFoil polar naca0015; parametric \
+                       alternative: the §12 polar (cd = 0.0087 - 0.0216|a| + 0.4a^2)",
         data_notes: &[
             "self-consistent: uniform blade, Lock number, solidity, I_p = blades + 4 % hub",
             "C_T = 0.005 at 380 rpm means T ≈ 13.3 kN, above Table 1's gross weights: a rotor-alone condition",
@@ -206,5 +238,27 @@ mod tests {
         for p in all() {
             assert!(p.rotor.hub_polar_inertia_kg_m2() >= 0.0, "{}", p.name);
         }
+    }
+
+    #[test]
+    fn presets_name_shipped_polars() {
+        let polars: Vec<&str> = all().iter().map(|p| p.polar).collect();
+        assert_eq!(polars, ["naca0012", "goe429", "naca0015"]);
+        for p in all() {
+            assert_eq!(
+                shipped::canonical_name(p.polar),
+                Some(p.polar),
+                "{}",
+                p.name
+            );
+            assert!(p.section_note.contains(p.polar), "{}", p.name);
+            match p.shipped_section() {
+                Ok(Section::Table(t)) => assert_eq!(t.name(), p.polar),
+                other => panic!("{}: {:?}", p.name, other.map(|s| s.describe())),
+            }
+        }
+        let mut bad = find("prototype-30ft").unwrap();
+        bad.polar = "clark-y";
+        assert!(bad.shipped_section().is_err());
     }
 }

@@ -1,26 +1,35 @@
-//! `[airfoil]`: parametric, table or linear section.
+//! `[airfoil]`: shipped polar, parametric, table or linear section. With a
+//! preset the default is the preset's shipped polar, without one the
+//! parametric section of equations.md §12.
 
-use autorotor_core::airfoil::ParametricAirfoil;
+use autorotor_core::airfoil::{shipped, ParametricAirfoil};
 use autorotor_core::units::{deg_to_rad, rad_to_deg};
 
 use crate::config::raw::AirfoilKind;
 use crate::config::resolved::{AirfoilCfg, AirfoilFileCfg, ParametricCfg};
 use crate::format::csv_num;
 
-use super::{parametric_cfg, with_unit, Res, Resolver};
+use super::{parametric_cfg, schema, with_unit, Res, Resolver};
 
 impl Resolver<'_> {
     pub(super) fn airfoil(&self) -> Res<AirfoilCfg> {
         let a = &self.raw.airfoil;
-        let kind = a.kind.unwrap_or(AirfoilKind::Parametric);
+        let default_kind = if self.preset.is_some() {
+            AirfoilKind::Shipped
+        } else {
+            AirfoilKind::Parametric
+        };
+        let kind = a.kind.unwrap_or(default_kind);
         let kind_name = match kind {
+            AirfoilKind::Shipped => "shipped",
             AirfoilKind::Parametric => "parametric",
             AirfoilKind::Table => "table",
             AirfoilKind::Linear => "linear",
         };
-        let keys: [(&str, bool, &[AirfoilKind]); 9] = {
+        let keys: [(&str, bool, &[AirfoilKind]); 10] = {
             use AirfoilKind::*;
             [
+                ("name", a.name.is_some(), &[Shipped]),
                 (
                     "lift_slope_per_rad",
                     a.lift_slope_per_rad.is_some(),
@@ -44,17 +53,39 @@ impl Resolver<'_> {
                     .map(|(n, _, _)| *n)
                     .collect();
                 let path = format!("airfoil.{key}");
-                return Err(self
+                let defaulted = match (a.kind, &self.preset) {
+                    (Some(_), _) => "",
+                    (None, Some(_)) => " (the default with a preset)",
+                    (None, None) => " (the default without a preset)",
+                };
+                let mut err = self
                     .invalid(
                         &path,
                         &["airfoil.kind"],
-                        format!("does not apply to kind = \"{kind_name}\""),
+                        format!("does not apply to kind = \"{kind_name}\"{defaulted}"),
                         format!("not a key of kind = \"{kind_name}\""),
                     )
                     .add_help(format!(
                         "the keys of kind = \"{kind_name}\" are: kind, {}",
                         valid.join(", ")
-                    )));
+                    ));
+                if a.kind.is_none() {
+                    let wanted = match kinds.first() {
+                        Some(AirfoilKind::Shipped) => "shipped",
+                        Some(AirfoilKind::Table) => "table",
+                        Some(AirfoilKind::Linear) => "linear",
+                        _ => "parametric",
+                    };
+                    let what = match (wanted, &self.preset) {
+                        ("parametric", Some(_)) => {
+                            " to change the preset's parametric section (`autorotor presets` \
+                             lists it)"
+                        }
+                        _ => "",
+                    };
+                    err = err.add_help(format!("set kind = \"{wanted}\"{what}"));
+                }
+                return Err(err);
             }
         }
         let section = self.preset.as_ref().map_or_else(
@@ -64,6 +95,7 @@ impl Resolver<'_> {
         let lift_slope_per_rad = a.lift_slope_per_rad.unwrap_or(section.lift_slope_per_rad);
         let cd0 = a.cd0.unwrap_or(section.cd0);
         match kind {
+            AirfoilKind::Shipped => self.shipped_airfoil(),
             AirfoilKind::Parametric => {
                 let p = ParametricCfg {
                     lift_slope_per_rad,
@@ -163,6 +195,43 @@ impl Resolver<'_> {
                 })
             }
         }
+    }
+
+    /// `kind = "shipped"`: `name`, else the preset's polar.
+    fn shipped_airfoil(&self) -> Res<AirfoilCfg> {
+        let given = self.raw.airfoil.name.as_deref();
+        let Some(name) = given.or(self.preset.as_ref().map(|p| p.polar)) else {
+            return Err(self.missing(
+                "airfoil.name",
+                "required with kind = \"shipped\" (no preset supplies one)",
+            ));
+        };
+        if let Some(canonical) = shipped::canonical_name(name) {
+            return Ok(AirfoilCfg::Shipped {
+                name: canonical.to_string(),
+            });
+        }
+        let names = shipped::names();
+        let mut err = self
+            .invalid(
+                "airfoil.name",
+                &["airfoil.kind"],
+                format!(
+                    "unknown shipped airfoil \"{name}\": must be one of {}",
+                    names.join(", ")
+                ),
+                "not a shipped airfoil".into(),
+            )
+            .add_help("for other sections give polar CSV files with kind = \"table\"");
+        let key: String = name
+            .chars()
+            .filter(|c| !matches!(c, ' ' | '-' | '_' | '.'))
+            .flat_map(char::to_lowercase)
+            .collect();
+        if let Some(s) = schema::closest(&key, names.iter().copied()) {
+            err = err.add_help(format!("did you mean \"{s}\"?"));
+        }
+        Err(err)
     }
 
     fn check_lift_slope(&self, v: f64) -> Res<()> {

@@ -1,0 +1,572 @@
+//! Figures: one or more stacked panels of line charts that share an x axis,
+//! with a common legend to their right, written as PNG or SVG.
+//!
+//! A [`Figure`] has a title, an x [`Axis`] and [`Panel`]s (each a y axis and
+//! its [`Series`]); [`save`] renders it to `FILE.png` or `FILE.svg`. Series of
+//! the same label in several panels (say cl and cd at one Reynolds number)
+//! share one legend entry, so give them the same [`LineStyle`].
+//!
+//! Engineering-figure defaults: labelled axes, major and minor grid, ticks at
+//! "nice" values ([`ticks`]), a typographic minus, line colours from the
+//! colour-blind-safe Okabe–Ito palette ([`LineStyle::cycle`]). Text uses the
+//! embedded DejaVu Sans ([`font`]), so rendering needs no system fonts.
+//!
+//! Output is deterministic: the same figure gives byte-identical files (the
+//! PNG holds no time stamp, the SVG no ids). Files are written whole, to a
+//! temporary name first.
+
+pub mod font;
+pub mod ticks;
+
+use std::path::{Path, PathBuf};
+
+use std::ops::Range;
+
+use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use crate::error::AppError;
+pub use ticks::Ticks;
+
+/// An axis: its label (with the unit) and range, and its ticks.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Axis {
+    pub label: String,
+    pub range: (f64, f64),
+    pub ticks: Ticks,
+}
+
+impl Axis {
+    /// An axis with 1-2-5 ticks around `values` (padded; from 0 when
+    /// `include_zero`).
+    pub fn fit(
+        label: impl Into<String>,
+        values: impl IntoIterator<Item = f64>,
+        include_zero: bool,
+    ) -> Axis {
+        let (range, ticks) = ticks::padded_range(values, include_zero, 8);
+        Axis {
+            label: label.into(),
+            range,
+            ticks,
+        }
+    }
+
+    /// An angle axis over exactly [lo, hi] degrees (ticks from [`Ticks::degrees`]).
+    pub fn degrees(label: impl Into<String>, lo_deg: f64, hi_deg: f64) -> Axis {
+        Axis {
+            label: label.into(),
+            range: (lo_deg, hi_deg),
+            ticks: Ticks::degrees(lo_deg, hi_deg),
+        }
+    }
+}
+
+/// How a line is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LineStyle {
+    pub rgb: (u8, u8, u8),
+    /// Stroke width in pixels (of the PNG; the SVG uses the same units).
+    pub width: u32,
+    pub dashed: bool,
+}
+
+/// Okabe & Ito's colour-blind-safe palette (without its yellow, too pale on white).
+const PALETTE: [(u8, u8, u8); 7] = [
+    (0, 114, 178),   // blue
+    (213, 94, 0),    // vermillion
+    (0, 158, 115),   // bluish green
+    (204, 121, 167), // reddish purple
+    (230, 159, 0),   // orange
+    (86, 180, 233),  // sky blue
+    (0, 0, 0),       // black
+];
+
+impl LineStyle {
+    /// The i-th style of the cycle: the palette's colours, solid, then dashed.
+    pub fn cycle(i: usize) -> LineStyle {
+        LineStyle {
+            rgb: PALETTE[i % PALETTE.len()],
+            width: 3,
+            dashed: (i / PALETTE.len()) % 2 == 1,
+        }
+    }
+}
+
+/// One line: `points` (x, y) in order; a non-finite y breaks the line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    pub label: String,
+    pub style: LineStyle,
+    pub points: Vec<(f64, f64)>,
+}
+
+/// One chart: a y axis and the series drawn against the figure's x axis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Panel {
+    pub y: Axis,
+    pub series: Vec<Series>,
+    /// Draw a thin dark line at y = 0 (when inside the range).
+    pub zero_line: bool,
+}
+
+/// A figure of stacked panels sharing the x axis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Figure {
+    pub title: String,
+    /// The shared x axis (its label is written under the lowest panel).
+    pub x: Axis,
+    pub panels: Vec<Panel>,
+    /// A heading over the legend entries (e.g. "Reynolds number").
+    pub legend_title: Option<String>,
+    /// Width and height in pixels [default: 1400 × (130 + 420 per panel)].
+    pub size_px: Option<(u32, u32)>,
+}
+
+/// The file types [`save`] writes, from the file's extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ImageFormat {
+    Png,
+    Svg,
+}
+
+impl ImageFormat {
+    /// `.png` or `.svg` (any case); None otherwise.
+    pub fn from_path(path: &Path) -> Option<ImageFormat> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        match ext.as_str() {
+            "png" => Some(ImageFormat::Png),
+            "svg" => Some(ImageFormat::Svg),
+            _ => None,
+        }
+    }
+}
+
+/// Text sizes and layout constants, in pixels of the final image.
+const TITLE_PX: f64 = 34.0;
+const DESC_PX: f64 = 27.0;
+const TICK_PX: f64 = 23.0;
+const LEGEND_PX: f64 = 24.0;
+const TITLE_AREA_PX: f64 = 70.0;
+const SAMPLE_LINE_PX: f64 = 44.0;
+/// PNGs are drawn this many times larger and averaged down, for smooth
+/// (anti-aliased) lines and text.
+const SUPERSAMPLE: u32 = 2;
+
+/// Render `fig` into `path` (`.png` or `.svg`, from the extension), replacing
+/// the file whole. Errors name the file.
+pub fn save(fig: &Figure, path: &Path) -> Result<PathBuf, AppError> {
+    let format = ImageFormat::from_path(path).ok_or_else(|| {
+        AppError::Usage(format!(
+            "{}: a figure is written as PNG or SVG; name the file *.png or *.svg",
+            path.display()
+        ))
+    })?;
+    font::ensure_registered().map_err(AppError::Usage)?;
+    let (w, h) = fig
+        .size_px
+        .unwrap_or((1400, 130 + 420 * fig.panels.len().max(1) as u32));
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    crate::files::ensure_dir(&dir)?;
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "figure".to_string());
+    let fail = |what: String| {
+        AppError::io(
+            format!("cannot draw {}", path.display()),
+            std::io::Error::other(what),
+        )
+    };
+    match format {
+        ImageFormat::Svg => {
+            let mut text = String::new();
+            {
+                let root = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
+                draw(&root, fig, 1.0).map_err(fail)?;
+                root.present().map_err(|e| fail(e.to_string()))?;
+            }
+            text.push('\n');
+            crate::files::write(&dir, &name, &text)
+        }
+        ImageFormat::Png => {
+            let s = SUPERSAMPLE;
+            let mut big = vec![0u8; (w * s) as usize * (h * s) as usize * 3];
+            {
+                let root = BitMapBackend::with_buffer(&mut big, (w * s, h * s)).into_drawing_area();
+                draw(&root, fig, f64::from(s)).map_err(fail)?;
+                root.present().map_err(|e| fail(e.to_string()))?;
+            }
+            let small = downsample(&big, (w, h), s);
+            // The encoder picks the format from the extension: keep `.png` last.
+            let tmp = dir.join(format!(".{name}.{}.tmp.png", std::process::id()));
+            let encoded = {
+                let mut backend = BitMapBackend::new(&tmp, (w, h));
+                backend
+                    .blit_bitmap((0, 0), (w, h), &small)
+                    .and_then(|()| backend.present())
+                    .map_err(|e| fail(e.to_string()))
+            };
+            let out = dir.join(&name);
+            let moved = encoded.and_then(|()| {
+                std::fs::rename(&tmp, &out)
+                    .map_err(|e| AppError::io(format!("cannot write {}", out.display()), e))
+            });
+            if moved.is_err() {
+                let _ = std::fs::remove_file(&tmp);
+            }
+            moved.map(|()| out)
+        }
+    }
+}
+
+/// Average each `s` × `s` block of an RGB image of (w·s) × (h·s) pixels.
+fn downsample(big: &[u8], (w, h): (u32, u32), s: u32) -> Vec<u8> {
+    let (w, h, s) = (w as usize, h as usize, s as usize);
+    let row = w * s * 3;
+    let mut out = vec![0u8; w * h * 3];
+    let n = (s * s) as u32;
+    for y in 0..h {
+        for x in 0..w {
+            for c in 0..3 {
+                let mut sum = 0u32;
+                for dy in 0..s {
+                    let base = (y * s + dy) * row + x * s * 3 + c;
+                    for dx in 0..s {
+                        sum += u32::from(big[base + dx * 3]);
+                    }
+                }
+                out[(y * w + x) * 3 + c] = ((sum + n / 2) / n) as u8;
+            }
+        }
+    }
+    out
+}
+
+/// A linear f64 coordinate with our own ticks and tick labels (plotters' key-point
+/// combinator cannot be formatted for f64).
+#[derive(Clone)]
+struct TickedAxis {
+    lo: f64,
+    hi: f64,
+    ticks: Ticks,
+}
+
+impl TickedAxis {
+    fn new(axis: &Axis) -> TickedAxis {
+        TickedAxis {
+            lo: axis.range.0,
+            hi: axis.range.1,
+            ticks: axis.ticks.clone(),
+        }
+    }
+}
+
+impl Ranged for TickedAxis {
+    type FormatOption = NoDefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, v: &f64, limit: (i32, i32)) -> i32 {
+        let span = self.hi - self.lo;
+        if span.is_nan() || span <= 0.0 {
+            return (limit.0 + limit.1) / 2;
+        }
+        let t = ((v - self.lo) / span).clamp(-10.0, 10.0);
+        let pixels = f64::from(limit.1 - limit.0) * t;
+        limit.0
+            + if pixels >= 0.0 {
+                (pixels + 1e-3).floor() as i32
+            } else {
+                (pixels - 1e-3).ceil() as i32
+            }
+    }
+
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        if hint.weight().allow_light_points() {
+            self.ticks.minor.clone()
+        } else {
+            self.ticks.major.clone()
+        }
+    }
+
+    fn range(&self) -> Range<f64> {
+        self.lo..self.hi
+    }
+}
+
+impl ValueFormatter<f64> for TickedAxis {
+    fn format_ext(&self, value: &f64) -> String {
+        ticks::label(*value, self.ticks.step)
+    }
+}
+
+/// Pixel sizes at one drawing scale (1 for SVG, [`SUPERSAMPLE`] for PNG).
+struct Scale(f64);
+
+impl Scale {
+    fn px(&self, v: f64) -> i32 {
+        (v * self.0).round() as i32
+    }
+
+    fn upx(&self, v: f64) -> u32 {
+        (v * self.0).round().max(0.0) as u32
+    }
+
+    fn text(&self, px: f64) -> TextStyle<'static> {
+        (font::FAMILY, px * self.0).into_font().color(&BLACK)
+    }
+
+    fn line(&self, style: &LineStyle) -> ShapeStyle {
+        let (r, g, b) = style.rgb;
+        RGBColor(r, g, b).stroke_width(self.upx(f64::from(style.width)))
+    }
+
+    fn stroke(&self, rgb: RGBColor, width: f64) -> ShapeStyle {
+        rgb.stroke_width(self.upx(width).max(1))
+    }
+}
+
+/// The legend entries: each distinct label once, with its first style.
+fn legend_entries(fig: &Figure) -> Vec<(&str, LineStyle)> {
+    let mut entries: Vec<(&str, LineStyle)> = Vec::new();
+    for s in fig.panels.iter().flat_map(|p| &p.series) {
+        if !entries.iter().any(|(l, _)| *l == s.label) {
+            entries.push((&s.label, s.style));
+        }
+    }
+    entries
+}
+
+/// The runs of consecutive finite points (a non-finite y breaks the line).
+fn segments(points: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
+    let mut out = Vec::new();
+    let mut run = Vec::new();
+    for &(x, y) in points {
+        if x.is_finite() && y.is_finite() {
+            run.push((x, y));
+        } else if !run.is_empty() {
+            out.push(std::mem::take(&mut run));
+        }
+    }
+    if !run.is_empty() {
+        out.push(run);
+    }
+    out
+}
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    fig: &Figure,
+    scale: f64,
+) -> Result<(), String> {
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    let k = Scale(scale);
+    root.fill(&WHITE).map_err(e)?;
+    let (w, _) = root.dim_in_pixel();
+    let title_h = k.upx(TITLE_AREA_PX);
+    let (top, body) = root.split_vertically(title_h);
+    top.draw(&Text::new(
+        fig.title.clone(),
+        ((w / 2) as i32, (title_h / 2) as i32 + k.px(6.0)),
+        k.text(TITLE_PX).pos(Pos::new(HPos::Center, VPos::Center)),
+    ))
+    .map_err(e)?;
+
+    // Legend column: as wide as its longest text.
+    let entries = legend_entries(fig);
+    let legend_font = k.text(LEGEND_PX);
+    let mut text_w = 0u32;
+    for text in entries
+        .iter()
+        .map(|(l, _)| *l)
+        .chain(fig.legend_title.as_deref())
+    {
+        let (tw, _) = root.estimate_text_size(text, &legend_font).map_err(e)?;
+        text_w = text_w.max(tw);
+    }
+    let legend_w = if entries.is_empty() {
+        0
+    } else {
+        text_w + k.upx(SAMPLE_LINE_PX + 64.0)
+    };
+    let (plots, legend) = body.split_horizontally(w.saturating_sub(legend_w));
+
+    let n = fig.panels.len();
+    let areas = plots.split_evenly((n.max(1), 1));
+    let (x0, x1) = fig.x.range;
+    for (i, (area, panel)) in areas.iter().zip(&fig.panels).enumerate() {
+        let last = i + 1 == n;
+        let (y0, y1) = panel.y.range;
+        let mut chart = ChartBuilder::on(area)
+            .margin_top(k.px(12.0))
+            .margin_left(k.px(8.0))
+            .margin_right(k.px(if legend_w == 0 { 36.0 } else { 20.0 }))
+            .margin_bottom(k.px(if last { 10.0 } else { 4.0 }))
+            .x_label_area_size(k.px(if last { 80.0 } else { 44.0 }))
+            .y_label_area_size(k.px(110.0))
+            .build_cartesian_2d(TickedAxis::new(&fig.x), TickedAxis::new(&panel.y))
+            .map_err(e)?;
+        let mut mesh = chart.configure_mesh();
+        mesh.bold_line_style(k.stroke(RGBColor(185, 185, 185), 1.0))
+            .light_line_style(k.stroke(RGBColor(232, 232, 232), 1.0))
+            .axis_style(k.stroke(RGBColor(40, 40, 40), 1.5))
+            .set_all_tick_mark_size(k.px(6.0))
+            .x_label_style(k.text(TICK_PX))
+            .y_label_style(k.text(TICK_PX))
+            .axis_desc_style(k.text(DESC_PX))
+            .y_desc(panel.y.label.as_str());
+        if last {
+            mesh.x_desc(fig.x.label.as_str());
+        }
+        mesh.draw().map_err(e)?;
+        if panel.zero_line && y0 < 0.0 && 0.0 < y1 {
+            chart
+                .draw_series(LineSeries::new(
+                    [(x0, 0.0), (x1, 0.0)],
+                    k.stroke(RGBColor(70, 70, 70), 1.0),
+                ))
+                .map_err(e)?;
+        }
+        // A frame around the plotting area (the mesh draws the left and bottom axes).
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(x0, y0), (x1, y1)],
+                k.stroke(RGBColor(40, 40, 40), 1.5),
+            )))
+            .map_err(e)?;
+        for s in &panel.series {
+            for run in segments(&s.points) {
+                if s.style.dashed {
+                    chart
+                        .draw_series(DashedLineSeries::new(
+                            run,
+                            k.px(14.0),
+                            k.px(8.0),
+                            k.line(&s.style),
+                        ))
+                        .map_err(e)?;
+                } else {
+                    chart
+                        .draw_series(LineSeries::new(run, k.line(&s.style)))
+                        .map_err(e)?;
+                }
+            }
+        }
+    }
+
+    if !entries.is_empty() {
+        draw_legend(&legend, fig, &entries, text_w, &k).map_err(e)?;
+    }
+    Ok(())
+}
+
+/// The legend box at the top of its column, level with the first panel.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    fig: &Figure,
+    entries: &[(&str, LineStyle)],
+    text_w: u32,
+    k: &Scale,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let row = k.px(LEGEND_PX * 1.55);
+    let pad = k.px(14.0);
+    let (left, top) = (k.px(4.0), k.px(12.0));
+    let sample = k.px(SAMPLE_LINE_PX);
+    let gap = k.px(12.0);
+    let heading = i32::from(fig.legend_title.is_some());
+    let height = 2 * pad + row * (entries.len() as i32 + heading);
+    let width = 2 * pad + sample + gap + text_w as i32;
+    area.draw(&Rectangle::new(
+        [(left, top), (left + width, top + height)],
+        k.stroke(RGBColor(160, 160, 160), 1.0),
+    ))?;
+    let font = k.text(LEGEND_PX);
+    let mut y = top + pad + row / 2;
+    if let Some(title) = &fig.legend_title {
+        area.draw(&Text::new(
+            title.clone(),
+            (left + pad, y),
+            font.pos(Pos::new(HPos::Left, VPos::Center)),
+        ))?;
+        y += row;
+    }
+    for (label, style) in entries {
+        let (x_a, x_b) = (left + pad, left + pad + sample);
+        let line = k.line(style);
+        if style.dashed {
+            let dash = k.px(16.0);
+            area.draw(&PathElement::new([(x_a, y), (x_a + dash, y)], line))?;
+            area.draw(&PathElement::new([(x_b - dash, y), (x_b, y)], line))?;
+        } else {
+            area.draw(&PathElement::new([(x_a, y), (x_b, y)], line))?;
+        }
+        area.draw(&Text::new(
+            label.to_string(),
+            (x_b + gap, y),
+            font.pos(Pos::new(HPos::Left, VPos::Center)),
+        ))?;
+        y += row;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn figure() -> Figure {
+        let points = |k: f64| -> Vec<(f64, f64)> {
+            (0..=72)
+                .map(|i| {
+                    let x = -180.0 + 5.0 * i as f64;
+                    (x, k * x.to_radians().sin())
+                })
+                .collect()
+        };
+        let series = |k: f64, i: usize| Series {
+            label: format!("k = {k}"),
+            style: LineStyle::cycle(i),
+            points: points(k),
+        };
+        Figure {
+            title: "test figure".into(),
+            x: Axis::degrees("x [deg]", -180.0, 180.0),
+            panels: vec![Panel {
+                y: Axis::fit("y", [-2.0, 2.0], false),
+                series: vec![series(1.0, 0), series(2.0, 8)],
+                zero_line: true,
+            }],
+            legend_title: Some("legend".into()),
+            size_px: Some((600, 400)),
+        }
+    }
+
+    #[test]
+    fn png_and_svg_are_deterministic() {
+        let dir = tempfile::TempDir::new().unwrap();
+        for name in ["a.png", "b.png", "a.svg", "b.svg"] {
+            save(&figure(), &dir.path().join(name)).unwrap();
+        }
+        let read = |n: &str| std::fs::read(dir.path().join(n)).unwrap();
+        assert!(read("a.png").starts_with(b"\x89PNG\r\n\x1a\n"));
+        assert_eq!(read("a.png"), read("b.png"));
+        assert_eq!(read("a.svg"), read("b.svg"));
+        let svg = String::from_utf8(read("a.svg")).unwrap();
+        assert!(svg.contains("test figure") && svg.contains("k = 2"));
+        // No temporary files are left behind.
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 4);
+        let err = save(&figure(), &dir.path().join("c.jpg")).unwrap_err();
+        assert!(err.to_string().contains("PNG or SVG"), "{err}");
+    }
+
+    #[test]
+    fn breaks_lines_at_gaps() {
+        let runs = segments(&[(0.0, 1.0), (1.0, f64::NAN), (2.0, 2.0), (3.0, 3.0)]);
+        assert_eq!(runs, vec![vec![(0.0, 1.0)], vec![(2.0, 2.0), (3.0, 3.0)]]);
+    }
+}
