@@ -47,19 +47,6 @@ pub enum AeroModel {
     },
 }
 
-impl AeroModel {
-    /// Lift-curve slope used for the Lock number, 1/rad.
-    pub fn nominal_lift_slope_per_rad(&self) -> f64 {
-        match self {
-            AeroModel::Section(Section::Parametric(p)) => p.lift_slope_per_rad,
-            AeroModel::Section(Section::Table(_)) => 2.0 * std::f64::consts::PI * 0.9,
-            AeroModel::Linear {
-                lift_slope_per_rad, ..
-            } => *lift_slope_per_rad,
-        }
-    }
-}
-
 /// Blade kinematics: exact, or the small-angle switch of §5
 /// ($\cos\beta\to1$, $\sin\beta\to\beta$, $U^2\to U_T^2$) for tight oracle tests.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -206,27 +206,6 @@ impl Schedule {
     pub fn initial(&self) -> f64 {
         self.sample(0.0).value
     }
-
-    /// The times at which the shape changes character (knots, dip phases), for
-    /// plotting and tests.
-    pub fn breakpoints_s(&self) -> Vec<f64> {
-        match self {
-            Schedule::Constant(_) => vec![],
-            Schedule::Table { t_s, .. } => t_s.clone(),
-            Schedule::Dip {
-                start_s,
-                down_s,
-                hold_s,
-                up_s,
-                ..
-            } => vec![
-                *start_s,
-                start_s + down_s,
-                start_s + down_s + hold_s,
-                start_s + down_s + hold_s + up_s,
-            ],
-        }
-    }
 }
 
 /// $v = a + (b-a)\,\tfrac12(1-\cos\pi\tau)$ over a segment of length h.
