@@ -88,7 +88,7 @@ pub fn derive(rec: &Record, model: &RotorModel) -> Derived {
     let total = &rec.evaluation.total;
     let u = &rec.inputs;
     let r = &model.rotor;
-    let (sa, ca) = u.shaft_angle_rad.sin_cos();
+    let (sa, ca) = (u.sin_shaft_angle, u.cos_shaft_angle);
     let (t, h) = (total.thrust_n, total.h_force_n);
     let omega = rec.state.get(idx::OMEGA).copied().unwrap_or(0.0);
     let v_i = rec.state.get(idx::INFLOW).copied().unwrap_or(0.0);

@@ -283,6 +283,19 @@ pub struct SyntaxError {
     pub span: Range<usize>,
 }
 
+/// Byte span of 1-based line `line` of `text` (without its line end).
+pub fn line_span(text: &str, line: usize) -> std::ops::Range<usize> {
+    let mut start = 0;
+    for (i, l) in text.split_inclusive('\n').enumerate() {
+        if i + 1 == line {
+            let trimmed = l.trim_end_matches(['\n', '\r']);
+            return start..start + trimmed.len();
+        }
+        start += l.len();
+    }
+    text.len()..text.len()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

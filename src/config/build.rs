@@ -376,7 +376,7 @@ fn airfoil_error(e: &AirfoilError, key: &str, path: &Path, src: &ConfigSource) -
                 numbers per angle, α strictly increasing; `#` starts a comment line";
     if let AirfoilError::Parse { line, message, .. } = e {
         if let Ok(text) = std::fs::read_to_string(path) {
-            let span = line_span(&text, *line);
+            let span = crate::source::line_span(&text, *line);
             let name = path.display().to_string();
             return ConfigError {
                 message: format!("{key}: {name}: line {line}: {message}"),
@@ -395,17 +395,4 @@ fn airfoil_error(e: &AirfoilError, key: &str, path: &Path, src: &ConfigSource) -
         "this file",
     )
     .with_help(help)
-}
-
-/// Byte span of 1-based line `line` of `text` (without its line end).
-fn line_span(text: &str, line: usize) -> std::ops::Range<usize> {
-    let mut start = 0;
-    for (i, l) in text.split_inclusive('\n').enumerate() {
-        if i + 1 == line {
-            let trimmed = l.trim_end_matches(['\n', '\r']);
-            return start..start + trimmed.len();
-        }
-        start += l.len();
-    }
-    text.len()..text.len()
 }

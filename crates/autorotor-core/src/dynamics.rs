@@ -159,8 +159,11 @@ impl Maneuver {
     pub fn inputs(&self, t_s: f64) -> Inputs {
         let a = self.shaft_angle_rad.sample(t_s);
         let v = self.airspeed_m_s.sample(t_s);
+        let (sin_shaft_angle, cos_shaft_angle) = a.value.sin_cos();
         Inputs {
             shaft_angle_rad: a.value,
+            sin_shaft_angle,
+            cos_shaft_angle,
             shaft_rate_rad_s: a.rate,
             shaft_accel_rad_s2: a.accel,
             airspeed_m_s: v.value,
@@ -175,6 +178,9 @@ impl Maneuver {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inputs {
     pub shaft_angle_rad: f64,
+    /// sin α_s and cos α_s (computed once per evaluation of the inputs).
+    pub sin_shaft_angle: f64,
+    pub cos_shaft_angle: f64,
     /// q = dα_s/dt, rad/s.
     pub shaft_rate_rad_s: f64,
     /// q̇, rad/s².
@@ -246,7 +252,7 @@ impl<'a> RotorSystem<'a> {
     /// Disk flow for the momentum theory (§6).
     #[inline]
     pub fn disk_flow(&self, u: &Inputs) -> DiskFlow {
-        let (sa, ca) = u.shaft_angle_rad.sin_cos();
+        let (sa, ca) = (u.sin_shaft_angle, u.cos_shaft_angle);
         DiskFlow {
             in_plane_m_s: u.airspeed_m_s * ca
                 - self.model.rotor.pivot_distance_m * u.shaft_rate_rad_s,
@@ -256,7 +262,7 @@ impl<'a> RotorSystem<'a> {
 
     #[inline]
     fn blade_flow(&self, u: &Inputs, omega: f64, v_i: f64) -> BladeFlow {
-        let (sa, ca) = u.shaft_angle_rad.sin_cos();
+        let (sa, ca) = (u.sin_shaft_angle, u.cos_shaft_angle);
         BladeFlow {
             omega_rad_s: omega,
             in_plane_m_s: u.airspeed_m_s * ca,
@@ -362,7 +368,7 @@ impl<'a> RotorSystem<'a> {
         match self.model.options.flap_equation {
             FlapEquation::Full => {
                 let (sb, cb) = beta.sin_cos();
-                let (sa, ca) = u.shaft_angle_rad.sin_cos();
+                let (sa, ca) = (u.sin_shaft_angle, u.cos_shaft_angle);
                 let k = ih * cb + es;
                 let specific_force =
                     g * (ca * cb + sa * sb * cp) + u.airspeed_rate_m_s2 * (ca * sb * cp - sa * cb);
@@ -419,7 +425,7 @@ impl<'a> RotorSystem<'a> {
             return (torque, r.polar_inertia_kg_m2);
         }
         let g = self.model.options.gravity_m_s2;
-        let (sa, ca) = u.shaft_angle_rad.sin_cos();
+        let (sa, ca) = (u.sin_shaft_angle, u.cos_shaft_angle);
         let along_disk = g * sa + u.airspeed_rate_m_s2 * ca;
         let j0 = r.blade_polar_inertia_kg_m2(0.0);
         let mb_e = r.blade_mass_kg * e;

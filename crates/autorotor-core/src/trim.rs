@@ -459,7 +459,7 @@ impl<'a> Trimmer<'a> {
         ] {
             *v /= n;
         }
-        let (sa, ca) = u.shaft_angle_rad.sin_cos();
+        let (sa, ca) = (u.sin_shaft_angle, u.cos_shaft_angle);
         avg.lift_n = avg.thrust_n * ca - avg.h_force_n * sa;
         avg.drag_n = avg.thrust_n * sa + avg.h_force_n * ca;
         let r = model.rotor.radius_m;

@@ -146,7 +146,7 @@ pub fn input_error(message: impl Into<String>, help: impl Into<String>) -> AppEr
 fn airfoil_error(e: AirfoilError, source: &str, text: &str, format: Format) -> AppError {
     match &e {
         AirfoilError::Parse { line, message, .. } => {
-            let span = line_span(text, *line);
+            let span = crate::source::line_span(text, *line);
             AppError::Config(Box::new(ConfigError {
                 message: e.to_string(),
                 label: message.clone(),
@@ -157,19 +157,6 @@ fn airfoil_error(e: AirfoilError, source: &str, text: &str, format: Format) -> A
         }
         _ => input_error(e.to_string(), format.help()),
     }
-}
-
-/// Byte span of 1-based line `line` of `text` (without its line end).
-fn line_span(text: &str, line: usize) -> std::ops::Range<usize> {
-    let mut start = 0;
-    for (i, l) in text.split_inclusive('\n').enumerate() {
-        if i + 1 == line {
-            let trimmed = l.trim_end_matches(['\n', '\r']);
-            return start..start + trimmed.len();
-        }
-        start += l.len();
-    }
-    text.len()..text.len()
 }
 
 /// Whether the CSV header row has a `re` column.
@@ -586,7 +573,7 @@ mod tests {
             leading_comments("# one\n#\n# ----\n#two\nalpha_deg\n# late\n", '#'),
             vec!["one", "two"]
         );
-        assert_eq!(line_span("a\nbc\r\nd", 2), 2..4);
-        assert_eq!(line_span("a\n", 5), 2..2);
+        assert_eq!(crate::source::line_span("a\nbc\r\nd", 2), 2..4);
+        assert_eq!(crate::source::line_span("a\n", 5), 2..2);
     }
 }
