@@ -162,26 +162,37 @@ fn autorotation_trim_30ft(bencher: divan::Bencher) {
     });
 }
 
-/// One point of the paper's Table 3 map: the 3 ft model at θ0 = 2°,
-/// α_s = 12°, V = 60 ft/s, a 20-point torque curve over 200–2500 rpm with its
-/// equilibria. (The map is 3 collectives × 40 shaft angles of these.)
+/// The paper's Table 3 map: the 3 ft model (shipped NACA 0012, c_d,min
+/// raised to 0.016) at V = 60 ft/s, θ0 = 0°, 1°, 2° × 40 shaft angles from
+/// 24° to 0°, each with all its equilibria in 150–3000 rpm
+/// ([`autorotor_core::map::shaft_angle_map`]); the collectives on two threads.
 #[divan::bench(sample_count = 5)]
-fn table3_point_3ft(bencher: divan::Bencher) {
-    use autorotor_core::equilibria::{EquilibriumOptions, TorqueAnalysis};
+fn table3_map_3x40(bencher: divan::Bencher) {
+    use autorotor_core::map::{shaft_angle_map, MapOptions};
     let p = presets::find("model-3ft").unwrap();
+    let section = p.shipped_section().unwrap();
+    let offset = match &section {
+        Section::Table(t) => 0.016 - t.minimum_drag(1.5e5),
+        Section::Parametric(_) => 0.0,
+    };
     let m = RotorModel::new(
         p.rotor,
-        AeroModel::Section(Section::Parametric(p.section)),
+        AeroModel::Section(section.with_drag_offset(offset).unwrap()),
         Atmosphere::sea_level(),
         ModelOptions::default(),
     );
-    let man = Maneuver::steady(deg_to_rad(12.0), 60.0 * 0.3048, deg_to_rad(2.0));
-    let omegas: Vec<f64> = (0..20)
-        .map(|k| rpm_to_rad_s(200.0 + 2300.0 * k as f64 / 19.0))
+    let options = MapOptions::new(rpm_to_rad_s(150.0), rpm_to_rad_s(3000.0));
+    let angles: Vec<f64> = (0..40)
+        .map(|k| deg_to_rad(24.0 - 24.0 * k as f64 / 39.0))
         .collect();
+    let map = |theta0_deg: f64| {
+        let man = Maneuver::steady(0.0, 60.0 * 0.3048, deg_to_rad(theta0_deg));
+        shaft_angle_map(&m, &man, &angles, &options).unwrap().len()
+    };
     bencher.bench_local(|| {
-        let mut a = TorqueAnalysis::new(&m, &man, EquilibriumOptions::default());
-        let curve = a.torque_curve(&omegas);
-        a.equilibria(&curve).unwrap().len()
+        std::thread::scope(|s| {
+            let other = s.spawn(|| map(0.0) + map(2.0));
+            map(1.0) + other.join().unwrap()
+        })
     });
 }

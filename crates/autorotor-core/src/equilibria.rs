@@ -12,7 +12,7 @@
 use crate::dynamics::{Maneuver, RotorModel};
 use crate::roots::brent;
 use crate::schedule::Schedule;
-use crate::trim::{PeriodicTrim, TrimError, TrimOptions, Trimmer};
+use crate::trim::{Chord, PeriodicTrim, TrimError, TrimOptions, Trimmer};
 
 /// One point of a torque curve.
 #[derive(Clone, Debug, PartialEq)]
@@ -133,8 +133,15 @@ impl Default for EquilibriumOptions {
 pub struct TorqueAnalysis<'a> {
     trimmer: Trimmer<'a>,
     options: EquilibriumOptions,
-    /// Converged trims so far, for warm starts (sorted by Ω).
+    /// Converged trims so far, for warm starts.
     cache: Vec<(f64, Vec<f64>)>,
+    /// Converged trims by exact rotor speed (Brent re-evaluates its
+    /// bracket's ends; its last evaluation is usually the root).
+    trims: Vec<PeriodicTrim>,
+    /// Inside a bracket being refined every trim warm-starts from the
+    /// nearest converged one, however far (the bracket's ends are on the
+    /// branch being followed).
+    warm_from_any: bool,
 }
 
 impl<'a> TorqueAnalysis<'a> {
@@ -143,7 +150,27 @@ impl<'a> TorqueAnalysis<'a> {
             trimmer: Trimmer::new(model, maneuver, options.trim),
             options,
             cache: Vec::new(),
+            trims: Vec::new(),
+            warm_from_any: false,
         }
+    }
+
+    /// Remember a periodic state at Ω (e.g. from a coarser scan) as a warm
+    /// start for later trims.
+    pub fn remember_state(&mut self, omega_rad_s: f64, state: Vec<f64>) {
+        self.cache.push((omega_rad_s, state));
+    }
+
+    /// Remember a trim made with this analysis's options elsewhere: it is
+    /// reused at its rotor speed and warm-starts its neighbours.
+    pub fn remember(&mut self, trim: PeriodicTrim) {
+        self.cache.push((trim.omega_rad_s, trim.state.clone()));
+        self.trims.push(trim);
+    }
+
+    /// Reuse a Jacobian from a nearby trim in the next warm start.
+    pub fn set_chord(&mut self, chord: Chord) {
+        self.trimmer.set_chord(chord);
     }
 
     /// Periodic trim at Ω, warm-started from the nearest converged trim if
@@ -153,6 +180,9 @@ impl<'a> TorqueAnalysis<'a> {
     /// next would follow one branch past its end (hysteresis); cold starts
     /// make every scan point independent of the scan's history.
     pub fn trim(&mut self, omega_rad_s: f64) -> Result<PeriodicTrim, TrimError> {
+        if let Some(t) = self.trims.iter().find(|t| t.omega_rad_s == omega_rad_s) {
+            return Ok(t.clone());
+        }
         let guess = self
             .cache
             .iter()
@@ -161,7 +191,7 @@ impl<'a> TorqueAnalysis<'a> {
                     .abs()
                     .total_cmp(&(b.0 - omega_rad_s).abs())
             })
-            .filter(|(w, _)| (w / omega_rad_s - 1.0).abs() < 0.02)
+            .filter(|(w, _)| self.warm_from_any || (w / omega_rad_s - 1.0).abs() < 0.02)
             .map(|(_, s)| s.clone());
         let result = match guess {
             Some(g) => self
@@ -171,7 +201,7 @@ impl<'a> TorqueAnalysis<'a> {
             None => self.trimmer.trim(omega_rad_s, None),
         };
         if let Ok(t) = &result {
-            self.cache.push((omega_rad_s, t.state.clone()));
+            self.remember(t.clone());
         }
         result
     }
@@ -206,7 +236,7 @@ impl<'a> TorqueAnalysis<'a> {
         for pair in sorted.windows(2) {
             let ((w0, q0), (w1, q1)) = (pair[0], pair[1]);
             if q0 == 0.0 || q0.signum() != q1.signum() {
-                if let Ok(e) = self.refine(w0, w1) {
+                if let Ok(Some(e)) = self.refine(w0, w1) {
                     found.push(e);
                 }
             }
@@ -214,9 +244,20 @@ impl<'a> TorqueAnalysis<'a> {
         Ok(found)
     }
 
-    /// Refine a sign change of ⟨Q⟩ in [lo, hi] and classify it.
-    pub fn refine(&mut self, lo: f64, hi: f64) -> Result<Equilibrium, TrimError> {
+    /// Refine a sign change of ⟨Q⟩ in [lo, hi] and classify it; `None` when
+    /// ⟨Q⟩ at these trim options has the same sign at both ends.
+    pub fn refine(&mut self, lo: f64, hi: f64) -> Result<Option<Equilibrium>, TrimError> {
+        self.warm_from_any = true;
+        let result = self.refine_bracket(lo, hi);
+        self.warm_from_any = false;
+        result
+    }
+
+    fn refine_bracket(&mut self, lo: f64, hi: f64) -> Result<Option<Equilibrium>, TrimError> {
         let (q_lo, q_hi) = (self.net_torque(lo)?, self.net_torque(hi)?);
+        if q_lo * q_hi > 0.0 {
+            return Ok(None);
+        }
         let mut failure = None;
         let tol = self.options.omega_tolerance * hi.abs();
         let root = {
@@ -239,28 +280,61 @@ impl<'a> TorqueAnalysis<'a> {
         } else {
             Stability::Unstable
         };
-        // A root has ⟨Q⟩ ≈ 0 there; otherwise Brent closed in on a jump.
+        // A root has ⟨Q⟩ ≈ 0 there, within what the secant slope allows at
+        // Brent's tolerance. Otherwise Brent closed in on a jump of ⟨Q⟩: a
+        // change of flapping branch (the flapping differs across it), or,
+        // with a section whose lift jumps at stall, the step of one
+        // quadrature sample crossing the stall angle (the flapping is then
+        // continuous; the root is real, with the slope of the smooth curve).
+        let secant = (q_hi - q_lo) / (hi - lo);
         let scale = q_lo.abs().max(q_hi.abs());
-        let crossing = if trim.averages.net_torque_nm.abs() <= 1e-6 * scale {
-            let d = self.options.slope_step * omega;
-            let slope = (self.net_torque(omega + d)? - self.net_torque(omega - d)?) / (2.0 * d);
-            Crossing::Root {
-                torque_slope_nm_s_rad: slope,
-            }
-        } else {
-            let d = 2.0 * tol.max(1e-9 * omega);
-            Crossing::Jump {
-                jump_nm: self.net_torque(omega + d)? - self.net_torque(omega - d)?,
-            }
-        };
-        Ok(Equilibrium {
+        // In a narrow bracket around the root the secant of its ends is a
+        // central difference; in a wide one the slope is formed at the root.
+        let narrow = hi - lo <= 0.01 * omega;
+        let crossing =
+            if trim.averages.net_torque_nm.abs() <= 4.0 * secant.abs() * tol + 1e-9 * scale {
+                Crossing::Root {
+                    torque_slope_nm_s_rad: if narrow { secant } else { self.slope(omega)? },
+                }
+            } else {
+                let d = 2.0 * tol.max(1e-9 * omega);
+                let (below, above) = (self.trim(omega - d)?, self.trim(omega + d)?);
+                if flapping_change_rad(&below, &above) <= BRANCH_CHANGE_RAD {
+                    Crossing::Root {
+                        torque_slope_nm_s_rad: self.slope(omega)?,
+                    }
+                } else {
+                    Crossing::Jump {
+                        jump_nm: above.averages.net_torque_nm - below.averages.net_torque_nm,
+                    }
+                }
+            };
+        Ok(Some(Equilibrium {
             omega_rad_s: omega,
             stability,
             crossing,
             trim,
-        })
+        }))
+    }
+
+    /// d⟨Q⟩/dΩ at Ω by a central difference.
+    fn slope(&mut self, omega: f64) -> Result<f64, TrimError> {
+        let d = self.options.slope_step * omega;
+        Ok((self.net_torque(omega + d)? - self.net_torque(omega - d)?) / (2.0 * d))
     }
 }
+
+/// Largest change of the mean and first-harmonic flapping between two trims.
+fn flapping_change_rad(a: &PeriodicTrim, b: &PeriodicTrim) -> f64 {
+    let (ha, hb) = (&a.harmonics, &b.harmonics);
+    [ha.a0 - hb.a0, ha.a1 - hb.a1, ha.b1 - hb.b1]
+        .iter()
+        .fold(0.0, |m: f64, x| m.max(x.abs()))
+}
+
+/// A jump of ⟨Q⟩ with a flapping change above this (rad) over a vanishing
+/// change of Ω is a change of flapping branch.
+const BRANCH_CHANGE_RAD: f64 = 1e-4;
 
 /// The hump speed: the lowest unstable equilibrium.
 pub fn hump_speed(equilibria: &[Equilibrium]) -> Option<&Equilibrium> {
@@ -559,7 +633,10 @@ pub fn release(
             } else {
                 (prev, next)
             };
-            let eq = analysis.refine(lo, hi)?;
+            let Some(eq) = analysis.refine(lo, hi)? else {
+                prev = next;
+                continue;
+            };
             return Ok(
                 if eq.is_autorotation(options.max_autorotation_advance_ratio) {
                     Release::Settles(Box::new(eq))

@@ -20,7 +20,8 @@
 //! - [`integrate`]: RK4; [`roots`]: Brent; [`schedule`]: manoeuvre inputs.
 //! - [`simulate`]: the time-domain driver; [`harmonics`]: flap harmonics.
 //! - [`trim`]: periodic trim at fixed Ω (shooting); [`equilibria`]: torque
-//!   curves, equilibria and their stability, hump speed, autorotation trim.
+//!   curves, equilibria and their stability, hump speed, autorotation trim;
+//!   [`map`]: equilibria over the shaft angle (Fig. 9, Table 3).
 //! - [`oracle`]: closed-form reference results (§10) for tests and users.
 
 pub mod aero;
@@ -32,6 +33,7 @@ pub mod fastmath;
 pub mod harmonics;
 pub mod inflow;
 pub mod integrate;
+pub mod map;
 pub mod oracle;
 pub mod presets;
 pub mod quadrature;

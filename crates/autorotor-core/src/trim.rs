@@ -139,7 +139,15 @@ pub struct Trimmer<'a> {
     /// Steps per 1/b revolution.
     n_sub: usize,
     /// The last Jacobian computed and its rotor speed (a warm start's chord).
-    last_jacobian: Option<(f64, Vec<Vec<f64>>)>,
+    last_jacobian: Option<Chord>,
+}
+
+/// A Jacobian of the periodicity residual and the rotor speed it was formed
+/// at: the chord a warm-started trim reuses (also across nearby inputs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chord {
+    omega_rad_s: f64,
+    matrix: Vec<Vec<f64>>,
 }
 
 impl<'a> Trimmer<'a> {
@@ -165,6 +173,16 @@ impl<'a> Trimmer<'a> {
 
     fn model(&self) -> &RotorModel {
         self.sys.model
+    }
+
+    /// The last Jacobian formed (for a trim at nearby inputs).
+    pub fn chord(&self) -> Option<&Chord> {
+        self.last_jacobian.as_ref()
+    }
+
+    /// Reuse `chord` (from a trim at nearby inputs) in the next warm start.
+    pub fn set_chord(&mut self, chord: Chord) {
+        self.last_jacobian = Some(chord);
     }
 
     /// Number of unknowns: 2b flap states, plus v_i unless prescribed.
@@ -280,7 +298,9 @@ impl<'a> Trimmer<'a> {
         let mut r_trial = vec![0.0; m];
         // A warm start also reuses the last Jacobian if it is from a nearby Ω.
         let mut jac: Option<Vec<Vec<f64>>> = match (guess, &self.last_jacobian) {
-            (Some(_), Some((w, j))) if (w / omega - 1.0).abs() < 0.2 => Some(j.clone()),
+            (Some(_), Some(c)) if (c.omega_rad_s / omega - 1.0).abs() < 0.2 => {
+                Some(c.matrix.clone())
+            }
             _ => None,
         };
         self.segment_residual(omega, &z, &mut r)?;
@@ -306,7 +326,10 @@ impl<'a> Trimmer<'a> {
                 Some(j) => (j, false),
                 None => {
                     let j = self.jacobian(omega, &z, &r)?;
-                    self.last_jacobian = Some((omega, j.clone()));
+                    self.last_jacobian = Some(Chord {
+                        omega_rad_s: omega,
+                        matrix: j.clone(),
+                    });
                     (j, true)
                 }
             };
@@ -332,9 +355,10 @@ impl<'a> Trimmer<'a> {
             match accepted {
                 Some(trial) => {
                     let n_new = max_abs(&r_trial);
-                    // Keep the Jacobian while it converges fast (chord method).
-                    if n_new < 0.2 * norm {
-                        jac = Some(j);
+                    // Keep the Jacobian, with Broyden's rank-one update, while
+                    // it converges fast; otherwise form a fresh one.
+                    if n_new < 0.3 * norm {
+                        jac = Some(broyden_update(j, &z, &trial, &r, &r_trial));
                     }
                     z = trial;
                     r.copy_from_slice(&r_trial);
@@ -500,6 +524,31 @@ impl<'a> Trimmer<'a> {
             glauert_residual,
         }
     }
+}
+
+/// Broyden's ("good") update of J for the step z0 → z1 with residuals
+/// r0 → r1: J + (Δr − J·Δz) Δzᵀ / (Δzᵀ Δz), the least change of J that maps
+/// Δz to Δr.
+fn broyden_update(
+    mut j: Vec<Vec<f64>>,
+    z0: &[f64],
+    z1: &[f64],
+    r0: &[f64],
+    r1: &[f64],
+) -> Vec<Vec<f64>> {
+    let dz: Vec<f64> = z1.iter().zip(z0).map(|(a, b)| a - b).collect();
+    let dz2: f64 = dz.iter().map(|x| x * x).sum();
+    if !(dz2 > 0.0 && dz2.is_finite()) {
+        return j;
+    }
+    for (row, (a, b)) in j.iter_mut().zip(r1.iter().zip(r0)) {
+        let predicted: f64 = row.iter().zip(&dz).map(|(jk, dk)| jk * dk).sum();
+        let f = ((a - b) - predicted) / dz2;
+        for (jk, dk) in row.iter_mut().zip(&dz) {
+            *jk += f * dk;
+        }
+    }
+    j
 }
 
 fn max_abs(v: &[f64]) -> f64 {

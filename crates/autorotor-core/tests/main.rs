@@ -5,6 +5,7 @@ mod support;
 mod airfoils;
 mod equilibria;
 mod lagrangian;
+mod map;
 mod oracles;
 mod properties;
 mod sanity;

@@ -124,6 +124,19 @@ impl Section {
 
     /// Whether the coefficients depend on the Reynolds number (if not, the
     /// aerodynamics skips computing it).
+    /// The section with `delta_cd` added to its drag coefficient everywhere
+    /// (for the parametric polar: to c_d0).
+    pub fn with_drag_offset(&self, delta_cd: f64) -> Result<Section, AirfoilError> {
+        Ok(match self {
+            Section::Parametric(p) => {
+                let mut p = *p;
+                p.cd0 += delta_cd;
+                Section::Parametric(p)
+            }
+            Section::Table(t) => Section::Table(t.with_drag_offset(delta_cd)?),
+        })
+    }
+
     pub fn uses_reynolds(&self) -> bool {
         match self {
             Section::Parametric(_) => false,

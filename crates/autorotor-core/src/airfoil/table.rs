@@ -261,6 +261,37 @@ impl AirfoilTable {
     }
 
     /// Table name (as given to [`AirfoilTable::new`]).
+    /// The same table with `delta_cd` added to the drag coefficient at every
+    /// angle and Reynolds number (a drag-level setting: the paper's theory
+    /// for the 3 ft model assumed c_d0,min = 0.016, above smooth-section data).
+    /// Errors if a drag coefficient would become negative.
+    pub fn with_drag_offset(&self, delta_cd: f64) -> Result<AirfoilTable, AirfoilError> {
+        let polars = self
+            .polars
+            .iter()
+            .map(|p| PolarAtRe {
+                cd: p.cd.iter().map(|cd| cd + delta_cd).collect(),
+                ..p.clone()
+            })
+            .collect();
+        AirfoilTable::new(self.name.clone(), polars, false)
+    }
+
+    /// The smallest drag coefficient of the polar nearest (in ln Re) to `reynolds`.
+    pub fn minimum_drag(&self, reynolds: f64) -> f64 {
+        let nearest = self
+            .polars
+            .iter()
+            .min_by(|a, b| {
+                (a.reynolds / reynolds)
+                    .ln()
+                    .abs()
+                    .total_cmp(&(b.reynolds / reynolds).ln().abs())
+            })
+            .expect("a table has at least one polar");
+        nearest.cd.iter().copied().fold(f64::INFINITY, f64::min)
+    }
+
     pub fn name(&self) -> &str {
         &self.name
     }

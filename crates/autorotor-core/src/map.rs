@@ -1,0 +1,615 @@
+//! Equilibrium maps over the shaft angle: every equilibrium rotor speed at
+//! each of a list of shaft angles (the paper's Fig. 9), and the smallest
+//! shaft angle at which a stable autorotation exists (its Table 3).
+//!
+//! At fixed V and θ0 the equilibria ⟨Q⟩(Ω; α_s) = 0 lie on curves in the
+//! (α_s, Ω) plane: a stable branch (autorotation) above an unstable one (the
+//! hump speed), which meet at a fold — the minimum shaft angle. Below the
+//! fold no stable autorotation exists at that airspeed.
+
+use crate::dynamics::{Maneuver, RotorModel};
+use crate::equilibria::{
+    hump_speed, Equilibrium, EquilibriumOptions, Release, Stability, TorqueAnalysis, TrimInput,
+};
+use crate::trim::{Chord, PeriodicTrim, TrimError, TrimOptions, Trimmer};
+
+/// Options of an equilibrium map.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapOptions {
+    /// The rotor-speed range searched for equilibria, rad/s.
+    pub omega_min_rad_s: f64,
+    pub omega_max_rad_s: f64,
+    /// Torque-curve points per shaft angle (uniform in Ω).
+    pub scan_points: usize,
+    /// Trim options of the scan and of the roots found from it (a coarser
+    /// azimuth step and a looser tolerance than a single trim's defaults).
+    pub scan_trim: TrimOptions,
+    /// Gauss points (on [x_c, B], on [B, 1]) of the scan and its roots.
+    pub scan_quadrature: (usize, usize),
+    /// Refine each root again at `equilibrium.trim` (full accuracy; ~5× the
+    /// time of the whole map).
+    pub full_accuracy: bool,
+    /// Options of full-accuracy equilibria.
+    pub equilibrium: EquilibriumOptions,
+}
+
+impl MapOptions {
+    pub fn new(omega_min_rad_s: f64, omega_max_rad_s: f64) -> MapOptions {
+        let equilibrium = EquilibriumOptions::default();
+        MapOptions {
+            omega_min_rad_s,
+            omega_max_rad_s,
+            scan_points: 16,
+            scan_trim: TrimOptions {
+                step_rad: 3f64.to_radians(),
+                tolerance: 1e-6,
+                accept_tolerance: 1e-5,
+                max_iterations: 12,
+                max_march_revs: 5,
+                ..equilibrium.trim
+            },
+            scan_quadrature: (12, 4),
+            full_accuracy: false,
+            equilibrium,
+        }
+    }
+
+    fn scan(&self) -> Vec<f64> {
+        let n = self.scan_points.max(3);
+        (0..n)
+            .map(|k| {
+                self.omega_min_rad_s
+                    + (self.omega_max_rad_s - self.omega_min_rad_s) * k as f64 / (n - 1) as f64
+            })
+            .collect()
+    }
+}
+
+/// The equilibria at one shaft angle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapColumn {
+    pub shaft_angle_rad: f64,
+    /// Every equilibrium found in the range, sorted by Ω (stable and
+    /// unstable, roots and jumps).
+    pub equilibria: Vec<Equilibrium>,
+    /// Scan points whose periodic trim failed (no periodic flapping there).
+    pub failed_scan_points: usize,
+}
+
+impl MapColumn {
+    /// The fastest stable autorotation ([`Equilibrium::is_autorotation`]).
+    pub fn autorotation(&self, max_advance_ratio: f64) -> Option<&Equilibrium> {
+        self.equilibria
+            .iter()
+            .filter(|e| e.is_autorotation(max_advance_ratio))
+            .max_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s))
+    }
+
+    /// The hump speed: the lowest unstable equilibrium.
+    pub fn hump(&self) -> Option<&Equilibrium> {
+        hump_speed(&self.equilibria)
+    }
+
+    /// Where a rotor released at `omega0_rad_s` goes. Between neighbouring
+    /// equilibria ⟨Q⟩ keeps its sign: positive above an unstable one and
+    /// below a stable one, so the rotor moves to the stable equilibrium the
+    /// released speed lies in the basin of (or stops, or spins up past the
+    /// range).
+    pub fn release(&self, omega0_rad_s: f64, max_advance_ratio: f64) -> Release {
+        let below = self
+            .equilibria
+            .iter()
+            .rev()
+            .find(|e| e.omega_rad_s <= omega0_rad_s);
+        let above = self
+            .equilibria
+            .iter()
+            .find(|e| e.omega_rad_s > omega0_rad_s);
+        let speeds_up = match (below, above) {
+            (Some(e), _) => e.stability == Stability::Unstable,
+            (None, Some(e)) => e.stability == Stability::Stable,
+            (None, None) => return Release::Stops,
+        };
+        let target = if speeds_up {
+            self.equilibria
+                .iter()
+                .find(|e| e.omega_rad_s > omega0_rad_s && e.stability == Stability::Stable)
+        } else {
+            self.equilibria
+                .iter()
+                .rev()
+                .find(|e| e.omega_rad_s <= omega0_rad_s && e.stability == Stability::Stable)
+        };
+        match target {
+            Some(e) if e.is_autorotation(max_advance_ratio) => {
+                Release::Settles(Box::new(e.clone()))
+            }
+            Some(e) => Release::Windmills(Box::new(e.clone())),
+            None if speeds_up => Release::Overspeeds,
+            None => Release::Stops,
+        }
+    }
+
+    /// Whether this shaft angle autorotates by `criterion`, and the
+    /// autorotation reached.
+    pub fn autorotates(
+        &self,
+        criterion: Criterion,
+        max_advance_ratio: f64,
+    ) -> Option<&Equilibrium> {
+        match criterion {
+            Criterion::Exists => self.autorotation(max_advance_ratio),
+            Criterion::Release { omega0_rad_s } => {
+                match self.release(omega0_rad_s, max_advance_ratio) {
+                    Release::Settles(e) => self
+                        .equilibria
+                        .iter()
+                        .find(|x| x.omega_rad_s == e.omega_rad_s),
+                    _ => None,
+                }
+            }
+        }
+    }
+}
+
+/// When a shaft angle counts as autorotating.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Criterion {
+    /// A stable autorotation ([`Equilibrium::is_autorotation`]) exists in
+    /// the rotor-speed range: what a turning rotor reaches when the airspeed
+    /// rises slowly from zero, for sections whose data do not depend on the
+    /// Reynolds number (the equilibria then scale with V).
+    Exists,
+    /// The rotor spun to this speed and released at the full airspeed
+    /// reaches a stable autorotation: the paper's Table 3 procedure ("the
+    /// hump speed had to be greater than 800 rpm" where it failed).
+    Release { omega0_rad_s: f64 },
+}
+
+/// What the scan found at one rotor speed, remembered for the trim at the
+/// same rotor speed and the next shaft angle.
+#[derive(Clone)]
+enum Memory {
+    /// A periodic state (and the one before, at the column before, for a
+    /// linear prediction) and its Jacobian: the next trim's warm start.
+    Converged {
+        shaft_angle_rad: f64,
+        state: Vec<f64>,
+        before: Option<(f64, Vec<f64>)>,
+        chord: Option<Chord>,
+    },
+    /// No periodic trim: the flapping diverges there (at μ > 1, nearly
+    /// independent of the shaft angle), so the next shaft angles skip it.
+    Failed,
+}
+
+impl Memory {
+    /// The periodic state predicted at `shaft_angle_rad` (linear in α_s).
+    fn predict(&self, shaft_angle_rad: f64) -> Option<Vec<f64>> {
+        let Memory::Converged {
+            shaft_angle_rad: a1,
+            state,
+            before,
+            ..
+        } = self
+        else {
+            return None;
+        };
+        Some(match before {
+            Some((a0, s0)) if a1 != a0 => {
+                let f = (shaft_angle_rad - a1) / (a1 - a0);
+                state
+                    .iter()
+                    .zip(s0)
+                    .map(|(x1, x0)| x1 + f * (x1 - x0))
+                    .collect()
+            }
+            _ => state.clone(),
+        })
+    }
+}
+
+/// An equilibrium of the previous column(s), to predict where its branch
+/// crosses the next shaft angle.
+#[derive(Clone, Copy, Debug)]
+struct BranchPoint {
+    shaft_angle_rad: f64,
+    omega_rad_s: f64,
+    stable: bool,
+}
+
+/// Builds map columns one after another, each scan point warm-started from
+/// the same rotor speed at the previous columns' shaft angles, each root
+/// searched first near where its branch is predicted.
+#[derive(Clone)]
+struct ColumnScanner<'a> {
+    model: &'a RotorModel,
+    /// The model with the scan's quadrature.
+    scan_model: &'a RotorModel,
+    maneuver: &'a Maneuver,
+    options: MapOptions,
+    omegas: Vec<f64>,
+    memory: Vec<Option<Memory>>,
+    /// Equilibria of the last two columns.
+    branches: [Vec<BranchPoint>; 2],
+}
+
+/// Half-width of the bracket around a predicted root, relative.
+const PREDICTED_BRACKET: f64 = 3e-3;
+
+impl<'a> ColumnScanner<'a> {
+    fn new(
+        model: &'a RotorModel,
+        scan_model: &'a RotorModel,
+        maneuver: &'a Maneuver,
+        options: &MapOptions,
+    ) -> Self {
+        let omegas = options.scan();
+        ColumnScanner {
+            model,
+            scan_model,
+            maneuver,
+            options: *options,
+            memory: vec![None; omegas.len()],
+            omegas,
+            branches: [Vec::new(), Vec::new()],
+        }
+    }
+
+    /// Where the branch of stability `stable` that crossed the last column
+    /// inside [lo, hi] crosses `shaft_angle_rad` (linear extrapolation
+    /// through the last two columns).
+    fn predict_root(&self, shaft_angle_rad: f64, lo: f64, hi: f64, stable: bool) -> Option<f64> {
+        let last = self.branches[1]
+            .iter()
+            .find(|p| p.stable == stable && p.omega_rad_s >= lo && p.omega_rad_s <= hi)?;
+        let before = self.branches[0]
+            .iter()
+            .filter(|p| p.stable == stable)
+            .min_by(|a, b| {
+                (a.omega_rad_s - last.omega_rad_s)
+                    .abs()
+                    .total_cmp(&(b.omega_rad_s - last.omega_rad_s).abs())
+            });
+        Some(match before {
+            Some(p) if p.shaft_angle_rad != last.shaft_angle_rad => {
+                let f = (shaft_angle_rad - last.shaft_angle_rad)
+                    / (last.shaft_angle_rad - p.shaft_angle_rad);
+                last.omega_rad_s + f * (last.omega_rad_s - p.omega_rad_s)
+            }
+            _ => last.omega_rad_s,
+        })
+    }
+
+    /// The midpoints of the predicted roots of each pair of neighbouring
+    /// equilibria of the last column, unstable below stable.
+    fn hidden_pair_midpoints(&self, shaft_angle_rad: f64) -> Vec<f64> {
+        let mut last = self.branches[1].clone();
+        last.sort_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s));
+        last.windows(2)
+            .filter(|p| !p[0].stable && p[1].stable)
+            .map(|p| {
+                let w = |q: &BranchPoint| {
+                    self.predict_root(shaft_angle_rad, q.omega_rad_s, q.omega_rad_s, q.stable)
+                        .unwrap_or(q.omega_rad_s)
+                };
+                0.5 * (w(&p[0]) + w(&p[1]))
+            })
+            .collect()
+    }
+
+    /// A scan trim at scan point k, warm-started from the prediction of what
+    /// the previous columns found there (then cold if that fails: the
+    /// flapping may have left its branch); in the first column from the
+    /// scan point above (`above`). `None` where the previous column failed,
+    /// unless ⟨Q⟩ > 0 at the point above (a root then lies below it).
+    fn scan_trim(
+        &self,
+        trimmer: &mut Trimmer,
+        k: usize,
+        shaft_angle_rad: f64,
+        above: Option<&PeriodicTrim>,
+    ) -> Option<Result<PeriodicTrim, TrimError>> {
+        let w = self.omegas[k];
+        match &self.memory[k] {
+            Some(Memory::Failed) => above.filter(|t| t.averages.net_torque_nm > 0.0).map(|t| {
+                trimmer
+                    .trim(w, Some(&t.state))
+                    .or_else(|_| trimmer.trim(w, None))
+            }),
+            Some(m @ Memory::Converged { chord, .. }) => {
+                if let Some(c) = chord {
+                    trimmer.set_chord(c.clone());
+                }
+                let guess = m.predict(shaft_angle_rad);
+                Some(
+                    trimmer
+                        .trim(w, guess.as_deref())
+                        .or_else(|_| trimmer.trim(w, None)),
+                )
+            }
+            None => Some(match above {
+                Some(t) => trimmer
+                    .trim(w, Some(&t.state))
+                    .or_else(|_| trimmer.trim(w, None)),
+                None => trimmer.trim(w, None),
+            }),
+        }
+    }
+
+    /// The equilibria at `shaft_angle_rad`: a warm-started scan of ⟨Q⟩(Ω),
+    /// each sign change refined by Brent's method (in a narrow bracket
+    /// around the predicted root when there is one), then optionally again
+    /// at full accuracy in a bracket of ±0.1 % around that root.
+    fn column(&mut self, shaft_angle_rad: f64) -> Result<MapColumn, TrimError> {
+        let m = TrimInput::ShaftAngle.apply(self.maneuver, shaft_angle_rad);
+        let mut scan = Trimmer::new(self.scan_model, &m, self.options.scan_trim);
+        let coarse_options = EquilibriumOptions {
+            trim: self.options.scan_trim,
+            omega_tolerance: 1e-5,
+            ..self.options.equilibrium
+        };
+        let mut coarse = TorqueAnalysis::new(self.scan_model, &m, coarse_options);
+        let mut fine = TorqueAnalysis::new(self.model, &m, self.options.equilibrium);
+        // Scanned from the top: the flapping is best damped at high Ω.
+        let n = self.omegas.len();
+        let mut curve: Vec<(f64, Option<f64>)> = vec![(0.0, None); n];
+        let mut chords: Vec<Option<Chord>> = vec![None; n];
+        let mut above: Option<PeriodicTrim> = None;
+        for k in (0..n).rev() {
+            let w = self.omegas[k];
+            let result = self.scan_trim(&mut scan, k, shaft_angle_rad, above.as_ref());
+            chords[k] = scan.chord().cloned();
+            match result {
+                Some(Ok(t)) => {
+                    curve[k] = (w, Some(t.averages.net_torque_nm));
+                    coarse.remember(t.clone());
+                    let before = match self.memory[k].take() {
+                        Some(Memory::Converged {
+                            shaft_angle_rad,
+                            state,
+                            ..
+                        }) => Some((shaft_angle_rad, state)),
+                        _ => None,
+                    };
+                    self.memory[k] = Some(Memory::Converged {
+                        shaft_angle_rad,
+                        state: t.state.clone(),
+                        before,
+                        chord: scan.chord().cloned(),
+                    });
+                    above = Some(t);
+                }
+                _ => {
+                    curve[k] = (w, None);
+                    self.memory[k] = Some(Memory::Failed);
+                    above = None;
+                }
+            }
+        }
+        // Brackets of a sign change: from the scan, and around a pair of
+        // roots (unstable below stable) of the last column that may now lie
+        // inside one scan interval, near the fold where the pair meets: there
+        // ⟨Q⟩ is positive between them (where the predicted roots' midpoint
+        // is) and negative at both scan points.
+        // (scan interval, (Ω, ⟨Q⟩) at the low end, at the high end)
+        type Point = (f64, f64);
+        let mut brackets: Vec<(usize, Point, Point)> = Vec::new();
+        for (k, pair) in curve.windows(2).enumerate() {
+            if let [(w0, Some(q0)), (w1, Some(q1))] = *pair {
+                if q0 == 0.0 || q0.signum() != q1.signum() {
+                    brackets.push((k, (w0, q0), (w1, q1)));
+                }
+            }
+        }
+        for mid in self.hidden_pair_midpoints(shaft_angle_rad) {
+            let Some(k) = curve.windows(2).position(|p| p[0].0 <= mid && mid < p[1].0) else {
+                continue;
+            };
+            let [(w0, Some(q0)), (w1, Some(q1))] = [curve[k], curve[k + 1]] else {
+                continue;
+            };
+            if q0 < 0.0 && q1 < 0.0 && brackets.iter().all(|b| b.0 != k) {
+                if let Some(c) = &chords[k] {
+                    coarse.set_chord(c.clone());
+                }
+                if let Ok(q) = coarse.net_torque(mid) {
+                    if q > 0.0 {
+                        brackets.extend([(k, (w0, q0), (mid, q)), (k, (mid, q), (w1, q1))]);
+                    }
+                }
+            }
+        }
+        brackets.sort_by(|a, b| a.1 .0.total_cmp(&b.1 .0));
+        let mut equilibria = Vec::new();
+        for (k, (w0, q0), (w1, q1)) in brackets {
+            if let Some(c) = &chords[k] {
+                coarse.set_chord(c.clone());
+            }
+            let predicted = self.predict_root(shaft_angle_rad, w0, w1, q0 > q1);
+            let near = predicted.and_then(|w| {
+                let d = PREDICTED_BRACKET * w;
+                coarse.refine(w - d, w + d).ok().flatten()
+            });
+            let Some(rough) = near.or_else(|| coarse.refine(w0, w1).ok().flatten()) else {
+                continue;
+            };
+            if !self.options.full_accuracy {
+                equilibria.push(rough);
+                continue;
+            }
+            if let Some(c) = &chords[k] {
+                fine.set_chord(c.clone());
+            }
+            let w = rough.omega_rad_s;
+            fine.remember_state(w, rough.trim.state);
+            let d = 1e-3 * w;
+            let refined = match fine.refine(w - d, w + d) {
+                Ok(Some(e)) => Some(e),
+                // The full-accuracy root lies outside the narrow bracket.
+                _ => fine.refine(w0, w1).ok().flatten(),
+            };
+            equilibria.extend(refined);
+        }
+        let points = equilibria
+            .iter()
+            .map(|e| BranchPoint {
+                shaft_angle_rad,
+                omega_rad_s: e.omega_rad_s,
+                stable: e.stability == Stability::Stable,
+            })
+            .collect();
+        self.branches.swap(0, 1);
+        self.branches[1] = points;
+        Ok(MapColumn {
+            shaft_angle_rad,
+            equilibria,
+            failed_scan_points: curve.iter().filter(|p| p.1.is_none()).count(),
+        })
+    }
+}
+
+fn scan_model(model: &RotorModel, options: &MapOptions) -> RotorModel {
+    let (n_lift, n_tip) = options.scan_quadrature;
+    model.clone().with_quadrature(n_lift, n_tip)
+}
+
+/// The equilibria at one shaft angle (`maneuver`'s other inputs at t = 0).
+pub fn map_column(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    shaft_angle_rad: f64,
+    options: &MapOptions,
+) -> Result<MapColumn, TrimError> {
+    let scan_model = scan_model(model, options);
+    ColumnScanner::new(model, &scan_model, maneuver, options).column(shaft_angle_rad)
+}
+
+/// The equilibria at each shaft angle, in the order given. The columns are
+/// built in that order, each warm-started from the one before (the flapping
+/// follows its branch as the shaft angle changes, as in a wind tunnel run),
+/// so give the angles monotonic.
+pub fn shaft_angle_map(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    shaft_angles_rad: &[f64],
+    options: &MapOptions,
+) -> Result<Vec<MapColumn>, TrimError> {
+    let scan_model = scan_model(model, options);
+    let mut scanner = ColumnScanner::new(model, &scan_model, maneuver, options);
+    shaft_angles_rad
+        .iter()
+        .map(|&a| scanner.column(a))
+        .collect()
+}
+
+/// The smallest shaft angle with a stable autorotation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MinimumAngle {
+    pub shaft_angle_rad: f64,
+    /// The autorotation there.
+    pub equilibrium: Equilibrium,
+}
+
+/// An equilibrium map over `shaft_angles_rad` (sorted, ascending or
+/// descending) and the smallest shaft angle that autorotates by `criterion`:
+/// the smallest map angle that does, bisected against the map angle below
+/// it to `tolerance_rad` (each bisection column warm-started from the
+/// autorotating one). The minimum is `None` when no angle autorotates.
+pub fn minimum_shaft_angle_map(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    shaft_angles_rad: &[f64],
+    criterion: Criterion,
+    options: &MapOptions,
+    tolerance_rad: f64,
+) -> Result<(Vec<MapColumn>, Option<MinimumAngle>), TrimError> {
+    let max_mu = options.equilibrium.max_autorotation_advance_ratio;
+    let scan_model = scan_model(model, options);
+    let mut scanner = ColumnScanner::new(model, &scan_model, maneuver, options);
+    let mut columns = Vec::with_capacity(shaft_angles_rad.len());
+    // The scanner just after each autorotating column, to bisect from.
+    let mut after = Vec::with_capacity(shaft_angles_rad.len());
+    for &a in shaft_angles_rad {
+        let column = scanner.column(a)?;
+        let autorotates = column.autorotates(criterion, max_mu).is_some();
+        after.push(autorotates.then(|| scanner.clone()));
+        columns.push(column);
+    }
+    let lowest = (0..columns.len())
+        .filter(|&i| after[i].is_some())
+        .min_by(|&i, &j| {
+            columns[i]
+                .shaft_angle_rad
+                .total_cmp(&columns[j].shaft_angle_rad)
+        });
+    let Some(i) = lowest else {
+        return Ok((columns, None));
+    };
+    let mut hi = columns[i].shaft_angle_rad;
+    let mut best = columns[i].autorotates(criterion, max_mu).cloned();
+    let below = columns
+        .iter()
+        .map(|c| c.shaft_angle_rad)
+        .filter(|&a| a < hi)
+        .max_by(f64::total_cmp);
+    if let (Some(mut lo), Some(mut from)) = (below, after[i].take()) {
+        while hi - lo > tolerance_rad {
+            let mid = 0.5 * (lo + hi);
+            let mut trial = from.clone();
+            let column = trial.column(mid)?;
+            match column.autorotates(criterion, max_mu) {
+                Some(e) => {
+                    best = Some(e.clone());
+                    hi = mid;
+                    from = trial;
+                }
+                None => lo = mid,
+            }
+        }
+    }
+    let minimum = best.map(|equilibrium| MinimumAngle {
+        shaft_angle_rad: hi,
+        equilibrium,
+    });
+    Ok((columns, minimum))
+}
+
+/// The minimum shaft angle with a stable autorotation ([`Criterion::Exists`])
+/// given a map already computed (columns sorted by angle): the first
+/// autorotating column bisected against the one below it. Prefer
+/// [`minimum_shaft_angle_map`], which bisects from warm starts.
+pub fn minimum_autorotation_angle(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    map: &[MapColumn],
+    options: &MapOptions,
+    tolerance_rad: f64,
+) -> Result<Option<MinimumAngle>, TrimError> {
+    let max_mu = options.equilibrium.max_autorotation_advance_ratio;
+    let Some(k) = map
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| c.autorotation(max_mu).is_some())
+        .min_by(|a, b| a.1.shaft_angle_rad.total_cmp(&b.1.shaft_angle_rad))
+        .map(|(k, _)| k)
+    else {
+        return Ok(None);
+    };
+    let hi = map[k].shaft_angle_rad;
+    let below = map
+        .iter()
+        .map(|c| c.shaft_angle_rad)
+        .filter(|&a| a < hi)
+        .max_by(f64::total_cmp);
+    let angles: Vec<f64> = [hi].into_iter().chain(below).collect();
+    let (_, minimum) = minimum_shaft_angle_map(
+        model,
+        maneuver,
+        &angles,
+        Criterion::Exists,
+        options,
+        tolerance_rad,
+    )?;
+    Ok(minimum)
+}
