@@ -156,6 +156,7 @@ pub fn show(name: &str) -> Result<String, AppError> {
         &rotor_cfg_from_preset(&p),
         &AirfoilCfg::Shipped {
             name: p.polar.to_string(),
+            drag_offset: 0.0,
         },
     );
     text.push_str(
@@ -206,7 +207,8 @@ mod tests {
             assert_eq!(
                 shown.airfoil,
                 AirfoilCfg::Shipped {
-                    name: p.polar.into()
+                    name: p.polar.into(),
+                    drag_offset: 0.0,
                 }
             );
             assert_eq!(shown.airfoil, preset.airfoil, "{}", p.name);

@@ -290,6 +290,21 @@ fn bad_cases(dir: &Path) -> Vec<(&'static str, String, &'static str)> {
             "initial.flap_deg",
         ),
         (
+            "drag offset out of range",
+            BASE.replace("[numerics]", "[airfoil]\nkind = \"shipped\"\ndrag_offset = 0.9\n\n[numerics]"),
+            "airfoil.drag_offset",
+        ),
+        (
+            "drag offset making drag negative",
+            BASE.replace("[numerics]", "[airfoil]\nkind = \"shipped\"\ndrag_offset = -0.04\n\n[numerics]"),
+            "airfoil.drag_offset",
+        ),
+        (
+            "drag offset on the parametric section",
+            BASE.replace("[numerics]", "[airfoil]\nkind = \"parametric\"\ndrag_offset = 0.01\n\n[numerics]"),
+            "airfoil.drag_offset",
+        ),
+        (
             "missing airfoil file",
             BASE.replace(
                 "[numerics]",
@@ -752,6 +767,35 @@ fn trim_json(config: &Path, out: &Path, args: &[&str]) -> serde_json::Value {
     let o = autorotor(&all);
     assert_ok(&o);
     json_file(&out.join("trim.json"))
+}
+
+/// `airfoil.drag_offset` raises the shipped polar's drag: the resolved
+/// config keeps it, and at a fixed rotor speed the net torque falls by the
+/// extra profile torque (a fixed-Ω trim differs only by the drag).
+#[test]
+fn drag_offset_raises_the_drag_of_a_shipped_polar() {
+    let tmp = TempDir::new().unwrap();
+    let shipped = STEADY.replace("kind = \"parametric\"", "kind = \"shipped\"");
+    let plain = write(tmp.path(), "plain.toml", &shipped);
+    let rough = write(
+        tmp.path(),
+        "rough.toml",
+        &shipped.replace(
+            "kind = \"shipped\"",
+            "kind = \"shipped\"\ndrag_offset = 0.004",
+        ),
+    );
+    let a = trim_json(&plain, &tmp.path().join("a"), &["--rpm", "380"]);
+    let b = trim_json(&rough, &tmp.path().join("b"), &["--rpm", "380"]);
+    let torque = |j: &serde_json::Value| num(&j["trim"]["net_torque_nm"]);
+    assert!(
+        torque(&b) < torque(&a) - 100.0,
+        "{} vs {}",
+        torque(&b),
+        torque(&a)
+    );
+    let resolved = std::fs::read_to_string(tmp.path().join("b/config.resolved.toml")).unwrap();
+    assert!(resolved.contains("drag_offset = 0.004"), "{resolved}");
 }
 
 #[test]

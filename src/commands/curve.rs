@@ -4,7 +4,7 @@
 //! the smallest shaft angle at which a rotor released at the release speed
 //! autorotates).
 
-use autorotor_core::equilibria::{minimum_shaft_angle_by, AutorotationCriterion};
+use autorotor_core::map::{minimum_shaft_angle_map, Criterion as MapCriterion, MapOptions};
 use autorotor_core::units::{deg_to_rad, rad_to_deg};
 use serde::Serialize;
 
@@ -247,23 +247,31 @@ fn min_shaft_angle(
     }
     let scan = &setup.scan;
     let core_criterion = match criterion {
-        Criterion::Release => AutorotationCriterion::Release {
+        Criterion::Release => MapCriterion::Release {
             omega0_rad_s: scan.release_rad_s(),
         },
-        Criterion::Exists => AutorotationCriterion::Exists {
-            scan_points: scan.points,
-        },
+        Criterion::Exists => MapCriterion::Exists,
     };
-    let found = minimum_shaft_angle_by(
+    let options = MapOptions {
+        scan_points: scan.points,
+        equilibrium: setup.options,
+        ..MapOptions::new(scan.min_rad_s(), scan.max_rad_s())
+    };
+    // 1° steps from the top of the range down (the map's columns follow the
+    // flapping branches from the well-damped high angles), then bisected.
+    let steps = ((range.hi - range.lo) / 1.0).ceil().max(1.0) as usize;
+    let angles: Vec<f64> = (0..=steps)
+        .map(|k| deg_to_rad(range.hi - (range.hi - range.lo) * k as f64 / steps as f64))
+        .collect();
+    let found = minimum_shaft_angle_map(
         &setup.model,
         &setup.maneuver,
+        &angles,
         core_criterion,
-        deg_to_rad(range.lo),
-        deg_to_rad(range.hi),
-        scan.min_rad_s(),
-        scan.max_rad_s(),
-        setup.options,
+        &options,
+        deg_to_rad(0.005),
     )
+    .map(|(_, minimum)| minimum)
     .map_err(|e| {
         unsolved(
             format!("the minimum-shaft-angle search failed: {e}"),

@@ -100,7 +100,11 @@ pub fn core_rotor(res: &Resolved) -> Rotor {
 pub fn model(res: &Resolved, src: &ConfigSource) -> Result<RotorModel, ConfigError> {
     let rotor = core_rotor(res);
     let aero = match &res.airfoil {
-        AirfoilCfg::Shipped { name } => AeroModel::Section(shipped_section(name, src)?),
+        AirfoilCfg::Shipped { name, drag_offset } => AeroModel::Section(with_drag_offset(
+            shipped_section(name, src)?,
+            *drag_offset,
+            src,
+        )?),
         AirfoilCfg::Parametric(p) => AeroModel::Section(Section::Parametric(ParametricAirfoil {
             lift_slope_per_rad: p.lift_slope_per_rad,
             stall_rad: deg_to_rad(p.stall_deg),
@@ -109,9 +113,15 @@ pub fn model(res: &Resolved, src: &ConfigSource) -> Result<RotorModel, ConfigErr
             cd2_per_rad2: p.cd2_per_rad2,
             cd90: p.cd90,
         })),
-        AirfoilCfg::Table { files, mirror } => {
-            AeroModel::Section(Section::Table(load_table(files, *mirror, src)?))
-        }
+        AirfoilCfg::Table {
+            files,
+            mirror,
+            drag_offset,
+        } => AeroModel::Section(with_drag_offset(
+            Section::Table(load_table(files, *mirror, src)?),
+            *drag_offset,
+            src,
+        )?),
         AirfoilCfg::Linear {
             lift_slope_per_rad,
             cd0,
@@ -159,6 +169,28 @@ pub fn model(res: &Resolved, src: &ConfigSource) -> Result<RotorModel, ConfigErr
     let n = &res.numerics;
     Ok(RotorModel::new(rotor, aero, atmosphere, options)
         .with_quadrature(n.lift_points, n.tip_points))
+}
+
+/// `section` with `airfoil.drag_offset` added to its drag.
+fn with_drag_offset(
+    section: Section,
+    drag_offset: f64,
+    src: &ConfigSource,
+) -> Result<Section, ConfigError> {
+    if drag_offset == 0.0 {
+        return Ok(section);
+    }
+    section.with_drag_offset(drag_offset).map_err(|e| {
+        let span = src.value_span("airfoil.drag_offset").or(Some(0..0));
+        ConfigError::at(
+            src,
+            span,
+            "airfoil.drag_offset",
+            format!("makes a drag coefficient negative: {e}"),
+            "this offset",
+        )
+        .with_help("the offset must not exceed the polar's smallest drag coefficient in magnitude")
+    })
 }
 
 /// The manoeuvre of a resolved configuration in SI units.

@@ -78,6 +78,7 @@ pub struct RawAirfoil {
     pub cd90: Option<f64>,
     pub files: Option<Vec<RawAirfoilFile>>,
     pub mirror: Option<bool>,
+    pub drag_offset: Option<f64>,
     pub reverse_flow_fix: Option<bool>,
 }
 

@@ -63,11 +63,15 @@ pub enum AirfoilCfg {
     /// A shipped polar (`autorotor_core::airfoil::shipped`), by canonical name.
     Shipped {
         name: String,
+        /// Added to c_d at every angle and Reynolds number.
+        drag_offset: f64,
     },
     Parametric(ParametricCfg),
     Table {
         files: Vec<AirfoilFileCfg>,
         mirror: bool,
+        /// Added to c_d at every angle and Reynolds number.
+        drag_offset: f64,
     },
     Linear {
         lift_slope_per_rad: f64,
@@ -350,9 +354,10 @@ impl AirfoilCfg {
     fn write(&self, w: &mut TomlWriter) {
         w.table("airfoil");
         match self {
-            AirfoilCfg::Shipped { name } => {
+            AirfoilCfg::Shipped { name, drag_offset } => {
                 w.string("kind", "shipped");
                 w.string("name", name);
+                w.float("drag_offset", *drag_offset);
             }
             AirfoilCfg::Parametric(p) => {
                 w.string("kind", "parametric");
@@ -363,7 +368,11 @@ impl AirfoilCfg {
                 w.float("cd2_per_rad2", p.cd2_per_rad2);
                 w.float("cd90", p.cd90);
             }
-            AirfoilCfg::Table { files, mirror } => {
+            AirfoilCfg::Table {
+                files,
+                mirror,
+                drag_offset,
+            } => {
                 w.string("kind", "table");
                 let items: Vec<String> = files
                     .iter()
@@ -377,6 +386,7 @@ impl AirfoilCfg {
                     .collect();
                 w.raw("files", &format!("[\n    {},\n]", items.join(",\n    ")));
                 w.boolean("mirror", *mirror);
+                w.float("drag_offset", *drag_offset);
             }
             AirfoilCfg::Linear {
                 lift_slope_per_rad,

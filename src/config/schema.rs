@@ -66,6 +66,7 @@ pub const KEYS: &[KeyInfo] = &[
     k("airfoil.files.path", "polar CSV file, relative to the config file's directory", "", "an existing, readable file", "required"),
     k("airfoil.files.re", "Reynolds number of the file's polar (omit when the file has a `re` column)", "", "> 0", "the file's `re` column"),
     k("airfoil.mirror", "mirror data given for 0–180° onto −180–0° (symmetric section)", "", "true or false", "false"),
+    k("airfoil.drag_offset", "added to the drag coefficient of a shipped or table polar at every angle and Reynolds number (the drag level: roughness, a model's low-Re drag)", "", "≥ −0.05 and ≤ 0.5", "0"),
     k("airfoil.reverse_flow_fix", "linear aerodynamics: use |U_T| in reverse flow", "", "true or false", "true"),
     k("atmosphere.altitude_m", "ISA altitude", "m", "−1000 m to 20000 m", "0 (ISA sea level)"),
     k("atmosphere.density_kg_m3", "air density ρ", "kg/m³", "> 0 and ≤ 10 kg/m³", "ISA at altitude_m (give density and viscosity together)"),

@@ -26,7 +26,7 @@ impl Resolver<'_> {
             AirfoilKind::Table => "table",
             AirfoilKind::Linear => "linear",
         };
-        let keys: [(&str, bool, &[AirfoilKind]); 10] = {
+        let keys: [(&str, bool, &[AirfoilKind]); 11] = {
             use AirfoilKind::*;
             [
                 ("name", a.name.is_some(), &[Shipped]),
@@ -42,6 +42,7 @@ impl Resolver<'_> {
                 ("cd90", a.cd90.is_some(), &[Parametric]),
                 ("files", a.files.is_some(), &[Table]),
                 ("mirror", a.mirror.is_some(), &[Table]),
+                ("drag_offset", a.drag_offset.is_some(), &[Shipped, Table]),
                 ("reverse_flow_fix", a.reverse_flow_fix.is_some(), &[Linear]),
             ]
         };
@@ -192,9 +193,22 @@ impl Resolver<'_> {
                 Ok(AirfoilCfg::Table {
                     files: out,
                     mirror: a.mirror.unwrap_or(false),
+                    drag_offset: self.drag_offset()?,
                 })
             }
         }
+    }
+
+    /// `airfoil.drag_offset` (0 when not given).
+    fn drag_offset(&self) -> Res<f64> {
+        let v = self.raw.airfoil.drag_offset.unwrap_or(0.0);
+        self.check(
+            "airfoil.drag_offset",
+            v,
+            (-0.05..=0.5).contains(&v),
+            "≥ −0.05 and ≤ 0.5",
+        )?;
+        Ok(v)
     }
 
     /// `kind = "shipped"`: `name`, else the preset's polar.
@@ -209,6 +223,7 @@ impl Resolver<'_> {
         if let Some(canonical) = shipped::canonical_name(name) {
             return Ok(AirfoilCfg::Shipped {
                 name: canonical.to_string(),
+                drag_offset: self.drag_offset()?,
             });
         }
         let names = shipped::names();
