@@ -4,7 +4,7 @@
 //! INPUT`: the value of one input at which the rotor autorotates at R).
 
 use autorotor_core::equilibria::{
-    autorotation_trim, solve_input_for_rotor_speed, Equilibrium, InverseTrim, TrimInput,
+    autorotation_trim, solve_input_in_range, Equilibrium, EquilibriumError, InverseTrim, TrimInput,
 };
 use autorotor_core::trim::Trimmer;
 use autorotor_core::units::{deg_to_rad, rad_to_deg, rpm_to_rad_s};
@@ -211,71 +211,45 @@ fn free(setup: &SteadySetup) -> Result<Found, AppError> {
 /// Subintervals of the inverse trim's pre-scan.
 const INVERSE_SCAN_INTERVALS: usize = 16;
 
-/// The inverse trim over a range in which ⟨Q⟩ need not change sign only
-/// once: ⟨Q⟩ at the target rotor speed is scanned at
-/// [`INVERSE_SCAN_INTERVALS`] + 1 input values (each a cold trim), and each
-/// subinterval with a sign change, from LO up, is handed to
-/// [`solve_input_for_rotor_speed`] until one gives a stable autorotation.
-/// (The net torque at fixed Ω is not monotonic in the input: raising the
-/// shaft angle first speeds the rotor up, then stalls it.)
+/// [`solve_input_in_range`] with the scanned values in user units when the
+/// net torque changes sign nowhere.
 fn solve_in_range(
     setup: &SteadySetup,
     input: SolveFor,
     omega_rad_s: f64,
     range: Interval,
 ) -> Result<InverseTrim, String> {
-    let n = INVERSE_SCAN_INTERVALS;
-    let values: Vec<f64> = (0..=n)
-        .map(|k| input.to_si(range.lo + (range.hi - range.lo) * k as f64 / n as f64))
-        .collect();
-    let torque = |v: f64| {
-        let m = input.core().apply(&setup.maneuver, v);
-        Trimmer::new(&setup.model, &m, setup.options.trim)
-            .trim(omega_rad_s, None)
-            .ok()
-            .map(|t| t.averages.net_torque_nm)
-    };
-    let q: Vec<Option<f64>> = values.iter().map(|&v| torque(v)).collect();
-    let mut last_error = None;
-    for (k, pair) in q.windows(2).enumerate() {
-        let (Some(a), Some(b)) = (pair[0], pair[1]) else {
-            continue;
-        };
-        if a != 0.0 && a.signum() == b.signum() {
-            continue;
-        }
-        match solve_input_for_rotor_speed(
-            &setup.model,
-            &setup.maneuver,
-            input.core(),
-            omega_rad_s,
-            values[k],
-            values[k + 1],
-            setup.options,
-        ) {
-            Ok(found) => return Ok(found),
-            Err(e) => last_error = Some(e.to_string()),
-        }
-    }
-    let scanned: Vec<String> = values
-        .iter()
-        .zip(&q)
-        .map(|(v, q)| {
+    solve_input_in_range(
+        &setup.model,
+        &setup.maneuver,
+        input.core(),
+        omega_rad_s,
+        input.to_si(range.lo),
+        input.to_si(range.hi),
+        INVERSE_SCAN_INTERVALS,
+        setup.options,
+    )
+    .map_err(|e| match e {
+        EquilibriumError::NoSignChange { scanned, .. } => {
+            let scanned: Vec<String> = scanned
+                .iter()
+                .map(|(v, q)| {
+                    format!(
+                        "{}{}: {}",
+                        sig(input.to_user(*v), 4),
+                        input.unit(),
+                        q.map_or("no trim".into(), |q| format!("{} N·m", sig(q, 3)))
+                    )
+                })
+                .collect();
             format!(
-                "{}{}: {}",
-                sig(input.to_user(*v), 4),
-                input.unit(),
-                q.map_or("no trim".into(), |q| format!("{} N·m", sig(q, 3)))
+                "the net torque at {} rad/s does not change sign over the range ({})",
+                sig(omega_rad_s, 5),
+                scanned.join(", ")
             )
-        })
-        .collect();
-    Err(last_error.unwrap_or_else(|| {
-        format!(
-            "the net torque at {} rad/s does not change sign over the range ({})",
-            sig(omega_rad_s, 5),
-            scanned.join(", ")
-        )
-    }))
+        }
+        other => other.to_string(),
+    })
 }
 
 fn inverse(

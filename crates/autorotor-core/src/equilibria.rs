@@ -93,6 +93,14 @@ pub enum EquilibriumError {
         torque_lo_nm: f64,
         torque_hi_nm: f64,
     },
+    #[error("the net torque at {target_omega_rad_s:.4} rad/s changes sign nowhere in the {input} range (SI values: net torque) {}", scanned_text(.scanned))]
+    NoSignChange {
+        input: &'static str,
+        target_omega_rad_s: f64,
+        /// The scanned input values and the net torque there (`None`: no
+        /// periodic trim).
+        scanned: Vec<(f64, Option<f64>)>,
+    },
     #[error("with {input} = {value} (SI) the rotor balances at {target_omega_rad_s:.4} rad/s only unstably (d⟨Q⟩/dΩ = {torque_slope_nm_s_rad:.4e} N·m·s/rad ≥ 0: a hump speed, not an autorotation)")]
     UnstableOnly {
         input: &'static str,
@@ -560,6 +568,76 @@ pub fn solve_input_for_rotor_speed(
             trim,
         },
     })
+}
+
+fn scanned_text(scanned: &[(f64, Option<f64>)]) -> String {
+    let items: Vec<String> = scanned
+        .iter()
+        .map(|(v, q)| match q {
+            Some(q) => format!("{v:.5}: {q:.3e} N·m"),
+            None => format!("{v:.5}: no trim"),
+        })
+        .collect();
+    items.join(", ")
+}
+
+/// [`solve_input_for_rotor_speed`] over a range in which ⟨Q⟩ at the target
+/// speed need not be monotonic (raising the shaft angle first speeds the
+/// rotor up, then stalls it): ⟨Q⟩ is scanned at `intervals` + 1 values
+/// (cold trims), and each subinterval with a sign change, from `lo` up, is
+/// solved until one gives a stable autorotation.
+#[allow(clippy::too_many_arguments)]
+pub fn solve_input_in_range(
+    model: &RotorModel,
+    maneuver: &Maneuver,
+    input: TrimInput,
+    target_omega_rad_s: f64,
+    lo: f64,
+    hi: f64,
+    intervals: usize,
+    options: EquilibriumOptions,
+) -> Result<InverseTrim, EquilibriumError> {
+    let n = intervals.max(1);
+    let values: Vec<f64> = (0..=n)
+        .map(|k| lo + (hi - lo) * k as f64 / n as f64)
+        .collect();
+    let scanned: Vec<(f64, Option<f64>)> = values
+        .iter()
+        .map(|&v| {
+            let m = input.apply(maneuver, v);
+            let q = Trimmer::new(model, &m, options.trim)
+                .trim(target_omega_rad_s, None)
+                .ok()
+                .map(|t| t.averages.net_torque_nm);
+            (v, q)
+        })
+        .collect();
+    let mut last_error = None;
+    for pair in scanned.windows(2) {
+        let [(v0, Some(q0)), (v1, Some(q1))] = *pair else {
+            continue;
+        };
+        if q0 != 0.0 && q0.signum() == q1.signum() {
+            continue;
+        }
+        match solve_input_for_rotor_speed(
+            model,
+            maneuver,
+            input,
+            target_omega_rad_s,
+            v0,
+            v1,
+            options,
+        ) {
+            Ok(found) => return Ok(found),
+            Err(e) => last_error = Some(e),
+        }
+    }
+    Err(last_error.unwrap_or(EquilibriumError::NoSignChange {
+        input: input.name(),
+        target_omega_rad_s,
+        scanned,
+    }))
 }
 
 /// What a rotor released at some speed does, searched by trims.
