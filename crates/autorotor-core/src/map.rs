@@ -21,9 +21,11 @@ pub struct MapOptions {
     pub omega_max_rad_s: f64,
     /// Torque-curve points per shaft angle (uniform in Ω).
     pub scan_points: usize,
-    /// Trim options of the scan and of the roots found from it (a coarser
-    /// azimuth step and a looser tolerance than a single trim's defaults).
+    /// Trim options of the scan, which only needs the sign of ⟨Q⟩ away
+    /// from its roots (a coarser azimuth step, a loose tolerance).
     pub scan_trim: TrimOptions,
+    /// Trim options of the roots found from the scan.
+    pub root_trim: TrimOptions,
     /// Gauss points (on [x_c, B], on [B, 1]) of the scan and its roots.
     pub scan_quadrature: (usize, usize),
     /// Refine each root again at `equilibrium.trim` (full accuracy; ~5× the
@@ -41,6 +43,14 @@ impl MapOptions {
             omega_max_rad_s,
             scan_points: 16,
             scan_trim: TrimOptions {
+                step_rad: 3f64.to_radians(),
+                tolerance: 1e-4,
+                accept_tolerance: 1e-3,
+                max_iterations: 12,
+                max_march_revs: 5,
+                ..equilibrium.trim
+            },
+            root_trim: TrimOptions {
                 step_rad: 3f64.to_radians(),
                 tolerance: 1e-6,
                 accept_tolerance: 1e-5,
@@ -302,21 +312,21 @@ impl<'a> ColumnScanner<'a> {
     /// the previous columns found there (then cold if that fails: the
     /// flapping may have left its branch); in the first column from the
     /// scan point above (`above`). `None` where the previous column failed,
-    /// unless ⟨Q⟩ > 0 at the point above (a root then lies below it).
+    /// unless ⟨Q⟩ > 0 at the point above (a root then lies below it): then
+    /// a brief try with `brief`, warm from that point.
     fn scan_trim(
         &self,
         trimmer: &mut Trimmer,
+        brief: &mut Trimmer,
         k: usize,
         shaft_angle_rad: f64,
         above: Option<&PeriodicTrim>,
     ) -> Option<Result<PeriodicTrim, TrimError>> {
         let w = self.omegas[k];
         match &self.memory[k] {
-            Some(Memory::Failed) => above.filter(|t| t.averages.net_torque_nm > 0.0).map(|t| {
-                trimmer
-                    .trim(w, Some(&t.state))
-                    .or_else(|_| trimmer.trim(w, None))
-            }),
+            Some(Memory::Failed) => above
+                .filter(|t| t.averages.net_torque_nm > 0.0)
+                .map(|t| brief.trim(w, Some(&t.state))),
             Some(m @ Memory::Converged { chord, .. }) => {
                 if let Some(c) = chord {
                     trimmer.set_chord(c.clone());
@@ -344,8 +354,14 @@ impl<'a> ColumnScanner<'a> {
     fn column(&mut self, shaft_angle_rad: f64) -> Result<MapColumn, TrimError> {
         let m = TrimInput::ShaftAngle.apply(self.maneuver, shaft_angle_rad);
         let mut scan = Trimmer::new(self.scan_model, &m, self.options.scan_trim);
+        let brief_options = TrimOptions {
+            max_iterations: 4,
+            max_march_revs: 0,
+            ..self.options.scan_trim
+        };
+        let mut brief = Trimmer::new(self.scan_model, &m, brief_options);
         let coarse_options = EquilibriumOptions {
-            trim: self.options.scan_trim,
+            trim: self.options.root_trim,
             omega_tolerance: 1e-5,
             ..self.options.equilibrium
         };
@@ -358,7 +374,7 @@ impl<'a> ColumnScanner<'a> {
         let mut above: Option<PeriodicTrim> = None;
         for k in (0..n).rev() {
             let w = self.omegas[k];
-            let result = self.scan_trim(&mut scan, k, shaft_angle_rad, above.as_ref());
+            let result = self.scan_trim(&mut scan, &mut brief, k, shaft_angle_rad, above.as_ref());
             chords[k] = scan.chord().cloned();
             match result {
                 Some(Ok(t)) => {
