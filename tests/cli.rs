@@ -1532,7 +1532,7 @@ fn preset_without_airfoil_table_uses_its_shipped_polar() {
     let resolved = fs::read_to_string(out.join("config.resolved.toml")).unwrap();
     assert_eq!(
         airfoil_table(&resolved),
-        "[airfoil]\nkind = \"shipped\"\nname = \"naca0015\"\n"
+        "[airfoil]\nkind = \"shipped\"\nname = \"naca0015\"\ndrag_offset = 0.0\n"
     );
     // The parametric section pinned: another run, written as such.
     let pinned = write(
@@ -1568,13 +1568,13 @@ fn preset_without_airfoil_table_uses_its_shipped_polar() {
         let table = dry_run(&c);
         assert_eq!(
             airfoil_table(&table),
-            format!("[airfoil]\nkind = \"shipped\"\nname = \"{polar}\"\n"),
+            format!("[airfoil]\nkind = \"shipped\"\nname = \"{polar}\"\ndrag_offset = 0.0\n"),
             "{preset}"
         );
     }
     let custom = resolved
         .replace("preset = \"prototype-30ft\"\n", "")
-        .replace("kind = \"shipped\"\nname = \"naca0015\"\n", "");
+        .replace("kind = \"shipped\"\nname = \"naca0015\"\ndrag_offset = 0.0\n", "");
     assert!(!custom.contains("preset ="));
     let c = write(tmp.path(), "custom.toml", &custom);
     assert!(airfoil_table(&dry_run(&c)).starts_with("[airfoil]\nkind = \"parametric\"\n"));
@@ -1611,7 +1611,7 @@ fn shipped_polars_are_named_in_any_spelling() {
     let resolved = fs::read_to_string(out.join("config.resolved.toml")).unwrap();
     assert_eq!(
         airfoil_table(&resolved),
-        "[airfoil]\nkind = \"shipped\"\nname = \"naca0012\"\n"
+        "[airfoil]\nkind = \"shipped\"\nname = \"naca0012\"\ndrag_offset = 0.0\n"
     );
     // The written name reproduces the run byte for byte.
     let again = write(tmp.path(), "again.toml", &resolved);

@@ -443,9 +443,11 @@ impl<'a> ColumnScanner<'a> {
                 coarse.set_chord(c.clone());
             }
             let predicted = self.predict_root(shaft_angle_rad, w0, w1, q0 > q1);
+            // The narrow bracket stays inside the scan's sign change.
             let near = predicted.and_then(|w| {
                 let d = PREDICTED_BRACKET * w;
-                coarse.refine(w - d, w + d).ok().flatten()
+                let (lo, hi) = ((w - d).max(w0), (w + d).min(w1));
+                (lo < hi).then(|| coarse.refine(lo, hi).ok().flatten()).flatten()
             });
             let Some(rough) = near.or_else(|| coarse.refine(w0, w1).ok().flatten()) else {
                 continue;
@@ -460,7 +462,7 @@ impl<'a> ColumnScanner<'a> {
             let w = rough.omega_rad_s;
             fine.remember_state(w, rough.trim.state);
             let d = 1e-3 * w;
-            let refined = match fine.refine(w - d, w + d) {
+            let refined = match fine.refine((w - d).max(w0), (w + d).min(w1)) {
                 Ok(Some(e)) => Some(e),
                 // The full-accuracy root lies outside the narrow bracket.
                 _ => fine.refine(w0, w1).ok().flatten(),
