@@ -142,6 +142,9 @@ pub enum Command {
     /// Airfoil sections: show, convert, extend to 360° and plot polars.
     #[command(after_help = crate::commands::airfoil::EXIT_CODES)]
     Airfoil(crate::commands::airfoil::AirfoilArgs),
+    /// Rebuild every analysis of the paper into a report with plots and a summary table.
+    #[command(long_about = crate::commands::reproduce::ABOUT, after_help = EXIT_CODES)]
+    Reproduce(crate::commands::reproduce::ReproduceArgs),
 }
 
 fn steady_long_help() -> String {
@@ -441,6 +444,7 @@ fn dispatch(cmd: &Command) -> Result<(), AppError> {
         Command::Sweep(args) => crate::sweep::run(args),
         Command::Merge(args) => crate::sweep::merge::run(args),
         Command::Airfoil(args) => crate::commands::airfoil::run(args),
+        Command::Reproduce(args) => crate::commands::reproduce::run(args),
         Command::Presets(args) => {
             match &args.show {
                 Some(name) => print!("{}", crate::presets::show(name)?),

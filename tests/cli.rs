@@ -1574,7 +1574,10 @@ fn preset_without_airfoil_table_uses_its_shipped_polar() {
     }
     let custom = resolved
         .replace("preset = \"prototype-30ft\"\n", "")
-        .replace("kind = \"shipped\"\nname = \"naca0015\"\ndrag_offset = 0.0\n", "");
+        .replace(
+            "kind = \"shipped\"\nname = \"naca0015\"\ndrag_offset = 0.0\n",
+            "",
+        );
     assert!(!custom.contains("preset ="));
     let c = write(tmp.path(), "custom.toml", &custom);
     assert!(airfoil_table(&dry_run(&c)).starts_with("[airfoil]\nkind = \"parametric\"\n"));

@@ -3,10 +3,12 @@
 //! readable report and, with `--out DIR`, writes its JSON/CSV files and
 //! `config.resolved.toml` (running the same command on that file reproduces
 //! the files byte for byte). `airfoil` ([`airfoil`]) looks at, converts,
-//! extends and plots airfoil section data.
+//! extends and plots airfoil section data. `reproduce` ([`reproduce`])
+//! rebuilds every analysis of the paper into a report.
 
 pub mod airfoil;
 pub mod curve;
+pub mod reproduce;
 pub mod trim;
 
 use std::path::{Path, PathBuf};

@@ -23,7 +23,7 @@ use std::path::{Path, PathBuf};
 use std::ops::Range;
 
 use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
-use plotters::coord::Shift;
+use plotters::coord::{CoordTranslate, Shift};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -54,6 +54,15 @@ impl Axis {
         }
     }
 
+    /// An axis over exactly [lo, hi] with 1-2-5 ticks (say time from 0 to the end).
+    pub fn exact(label: impl Into<String>, lo: f64, hi: f64) -> Axis {
+        Axis {
+            label: label.into(),
+            range: (lo, hi),
+            ticks: Ticks::nice(lo, hi, 8),
+        }
+    }
+
     /// An angle axis over exactly [lo, hi] degrees (ticks from [`Ticks::degrees`]).
     pub fn degrees(label: impl Into<String>, lo_deg: f64, hi_deg: f64) -> Axis {
         Axis {
@@ -68,9 +77,21 @@ impl Axis {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct LineStyle {
     pub rgb: (u8, u8, u8),
-    /// Stroke width in pixels (of the PNG; the SVG uses the same units).
+    /// Stroke width in pixels (of the PNG; the SVG uses the same units);
+    /// 0 draws no line (markers only).
     pub width: u32,
     pub dashed: bool,
+    /// A marker at every data point.
+    pub marker: Option<Marker>,
+}
+
+/// The shape of a point marker (filled, in the line's colour).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Marker {
+    Circle,
+    Square,
+    Diamond,
+    Triangle,
 }
 
 /// Okabe & Ito's colour-blind-safe palette (without its yellow, too pale on white).
@@ -91,9 +112,65 @@ impl LineStyle {
             rgb: PALETTE[i % PALETTE.len()],
             width: 3,
             dashed: (i / PALETTE.len()) % 2 == 1,
+            marker: None,
+        }
+    }
+
+    /// Markers only, no line.
+    pub fn points(rgb: (u8, u8, u8), marker: Marker) -> LineStyle {
+        LineStyle {
+            rgb,
+            width: 0,
+            dashed: false,
+            marker: Some(marker),
+        }
+    }
+
+    /// The same style with a marker at every point.
+    pub fn with_marker(self, marker: Marker) -> LineStyle {
+        LineStyle {
+            marker: Some(marker),
+            ..self
+        }
+    }
+
+    /// The same style, dashed.
+    pub fn dashed(self) -> LineStyle {
+        LineStyle {
+            dashed: true,
+            ..self
         }
     }
 }
+
+/// A reference drawn behind a panel's series, with its label inside the
+/// plotting area (not in the legend).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Guide {
+    /// A vertical line at `x`, labelled beside its top end.
+    Vertical {
+        x: f64,
+        label: String,
+        style: LineStyle,
+    },
+    /// A horizontal line at `y`, labelled above its left end.
+    Horizontal {
+        y: f64,
+        label: String,
+        style: LineStyle,
+    },
+    /// The interval `x0..x1` shaded over the panel's height (light, see
+    /// [`BAND_OPACITY`]), labelled at its top.
+    Band {
+        x0: f64,
+        x1: f64,
+        label: String,
+        rgb: (u8, u8, u8),
+    },
+}
+
+/// Opacity of a [`Guide::Band`]'s fill.
+pub const BAND_OPACITY: f64 = 0.15;
 
 /// One line: `points` (x, y) in order; a non-finite y breaks the line.
 #[derive(Clone, Debug, PartialEq)]
@@ -110,6 +187,8 @@ pub struct Panel {
     pub series: Vec<Series>,
     /// Draw a thin dark line at y = 0 (when inside the range).
     pub zero_line: bool,
+    /// Reference lines and bands, drawn under the series.
+    pub guides: Vec<Guide>,
 }
 
 /// A figure of stacked panels sharing the x axis.
@@ -389,6 +468,8 @@ fn draw<DB: DrawingBackend>(
         let (tw, _) = root.estimate_text_size(text, &legend_font).map_err(e)?;
         text_w = text_w.max(tw);
     }
+    // The estimate runs a few per cent short of the rendered glyphs.
+    let text_w = text_w + text_w / 20 + k.upx(4.0);
     let legend_w = if entries.is_empty() {
         0
     } else {
@@ -424,6 +505,20 @@ fn draw<DB: DrawingBackend>(
             mesh.x_desc(fig.x.label.as_str());
         }
         mesh.draw().map_err(e)?;
+        for g in &panel.guides {
+            if let Guide::Band {
+                x0: a, x1: b, rgb, ..
+            } = g
+            {
+                let (a, b) = (a.max(x0), b.min(x1));
+                if a < b {
+                    let fill = RGBColor(rgb.0, rgb.1, rgb.2).mix(BAND_OPACITY).filled();
+                    chart
+                        .draw_series(std::iter::once(Rectangle::new([(a, y0), (b, y1)], fill)))
+                        .map_err(e)?;
+                }
+            }
+        }
         if panel.zero_line && y0 < 0.0 && 0.0 < y1 {
             chart
                 .draw_series(LineSeries::new(
@@ -439,22 +534,36 @@ fn draw<DB: DrawingBackend>(
                 k.stroke(RGBColor(40, 40, 40), 1.5),
             )))
             .map_err(e)?;
+        for g in &panel.guides {
+            match g {
+                Guide::Vertical { x, style, .. } if (x0..=x1).contains(x) => {
+                    draw_line(&mut chart, vec![(*x, y0), (*x, y1)], style, &k).map_err(e)?;
+                }
+                Guide::Horizontal { y, style, .. } if (y0..=y1).contains(y) => {
+                    draw_line(&mut chart, vec![(x0, *y), (x1, *y)], style, &k).map_err(e)?;
+                }
+                _ => {}
+            }
+        }
         for s in &panel.series {
             for run in segments(&s.points) {
-                if s.style.dashed {
-                    chart
-                        .draw_series(DashedLineSeries::new(
-                            run,
-                            k.px(14.0),
-                            k.px(8.0),
-                            k.line(&s.style),
-                        ))
-                        .map_err(e)?;
-                } else {
-                    chart
-                        .draw_series(LineSeries::new(run, k.line(&s.style)))
-                        .map_err(e)?;
-                }
+                draw_line(&mut chart, run, &s.style, &k).map_err(e)?;
+            }
+        }
+        // Labels at the top of the panel (vertical lines, bands) stack downwards.
+        let mut row = 0;
+        for g in &panel.guides {
+            let at_top = !matches!(g, Guide::Horizontal { .. });
+            let drawn = draw_guide_label(
+                chart.plotting_area(),
+                g,
+                (fig.x.range, panel.y.range),
+                if at_top { row } else { 0 },
+                &k,
+            )
+            .map_err(e)?;
+            if drawn && at_top {
+                row += 1;
             }
         }
     }
@@ -463,6 +572,162 @@ fn draw<DB: DrawingBackend>(
         draw_legend(&legend, fig, &entries, text_w, &k).map_err(e)?;
     }
     Ok(())
+}
+
+/// Guide labels' text size, pixels.
+const GUIDE_LABEL_PX: f64 = 21.0;
+/// Marker half-size, pixels.
+const MARKER_PX: f64 = 7.0;
+
+type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<TickedAxis, TickedAxis>>;
+
+/// One run of points as a line (solid or dashed; none for width 0) and its markers.
+fn draw_line<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    run: Vec<(f64, f64)>,
+    style: &LineStyle,
+    k: &Scale,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    if style.width > 0 && run.len() > 1 {
+        if style.dashed {
+            chart.draw_series(DashedLineSeries::new(
+                run.iter().copied(),
+                k.px(14.0),
+                k.px(8.0),
+                k.line(style),
+            ))?;
+        } else {
+            chart.draw_series(LineSeries::new(run.iter().copied(), k.line(style)))?;
+        }
+    }
+    if let Some(marker) = style.marker {
+        for p in run {
+            draw_marker(chart.plotting_area(), p, marker, style.rgb, k)?;
+        }
+    }
+    Ok(())
+}
+
+/// A filled marker centred at `at` (in the area's coordinates).
+fn draw_marker<DB: DrawingBackend, CT: CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+    at: CT::From,
+    marker: Marker,
+    (r, g, b): (u8, u8, u8),
+    k: &Scale,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let fill = RGBColor(r, g, b).filled();
+    let h = k.px(MARKER_PX);
+    let base = EmptyElement::at(at);
+    match marker {
+        Marker::Circle => area.draw(&(base + Circle::new((0, 0), h, fill))),
+        Marker::Square => {
+            let s = k.px(MARKER_PX * 0.85);
+            area.draw(&(base + Rectangle::new([(-s, -s), (s, s)], fill)))
+        }
+        Marker::Diamond => {
+            let d = k.px(MARKER_PX * 1.25);
+            area.draw(&(base + Polygon::new(vec![(0, -d), (d, 0), (0, d), (-d, 0)], fill)))
+        }
+        Marker::Triangle => {
+            let t = k.px(MARKER_PX * 1.2);
+            area.draw(&(base + Polygon::new(vec![(0, -t), (t, t * 3 / 4), (-t, t * 3 / 4)], fill)))
+        }
+    }
+}
+
+/// A guide's label inside the plotting area (`ranges`: the x and y ranges);
+/// a vertical line's or a band's goes `row` lines below the top. Returns
+/// whether it was drawn (it is not when the guide lies outside the ranges).
+fn draw_guide_label<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Cartesian2d<TickedAxis, TickedAxis>>,
+    guide: &Guide,
+    ((x0, x1), (y0, y1)): ((f64, f64), (f64, f64)),
+    row: i32,
+    k: &Scale,
+) -> Result<bool, DrawingAreaErrorKind<DB::ErrorType>> {
+    let font = |rgb: (u8, u8, u8)| {
+        (font::FAMILY, GUIDE_LABEL_PX * k.0)
+            .into_font()
+            .color(&RGBColor(rgb.0, rgb.1, rgb.2))
+    };
+    let pad = k.px(7.0);
+    let top = pad + row * k.px(GUIDE_LABEL_PX * 1.3);
+    // Beside a line or band edge: to its right, or to its left in the right
+    // third of the panel.
+    let beside = |x: f64| {
+        if x > x0 + 0.67 * (x1 - x0) {
+            (-pad, HPos::Right)
+        } else {
+            (pad, HPos::Left)
+        }
+    };
+    let (at, offset, pos, style, label) = match guide {
+        Guide::Vertical { x, label, style } if (x0..=x1).contains(x) && !label.is_empty() => {
+            let (dx, h) = beside(*x);
+            (
+                (*x, y1),
+                (dx, top),
+                Pos::new(h, VPos::Top),
+                font(style.rgb),
+                label,
+            )
+        }
+        Guide::Horizontal { y, label, style } if (y0..=y1).contains(y) && !label.is_empty() => {
+            // Above the line, or below it near the top of the panel.
+            let (dy, v) = if *y > y0 + 0.85 * (y1 - y0) {
+                (pad / 2, VPos::Top)
+            } else {
+                (-pad / 2, VPos::Bottom)
+            };
+            (
+                (x0, *y),
+                (pad, dy),
+                Pos::new(HPos::Left, v),
+                font(style.rgb),
+                label,
+            )
+        }
+        Guide::Band {
+            x0: a,
+            x1: b,
+            label,
+            ..
+        } if a.max(x0) < b.min(x1) && !label.is_empty() => {
+            let a = a.max(x0);
+            let (dx, h) = beside(a);
+            (
+                (a, y1),
+                (dx, top),
+                Pos::new(h, VPos::Top),
+                font((40, 40, 40)),
+                label,
+            )
+        }
+        _ => return Ok(false),
+    };
+    // On a light backing, so that the label reads over grid lines and curves.
+    let (w, h) = area.estimate_text_size(label, &style)?;
+    let (w, h) = (w as i32, h as i32);
+    let x = match pos.h_pos {
+        HPos::Left => offset.0,
+        HPos::Right => offset.0 - w,
+        HPos::Center => offset.0 - w / 2,
+    };
+    let y = match pos.v_pos {
+        VPos::Top => offset.1,
+        VPos::Bottom => offset.1 - h,
+        VPos::Center => offset.1 - h / 2,
+    };
+    let m = k.px(2.0);
+    let backing = Rectangle::new(
+        [(x - m, y - m), (x + w + m, y + h + m)],
+        WHITE.mix(0.75).filled(),
+    );
+    area.draw(
+        &(EmptyElement::at(at) + backing + Text::new(label.clone(), offset, style.pos(pos))),
+    )?;
+    Ok(true)
 }
 
 /// The legend box at the top of its column, level with the first panel.
@@ -498,12 +763,15 @@ fn draw_legend<DB: DrawingBackend>(
     for (label, style) in entries {
         let (x_a, x_b) = (left + pad, left + pad + sample);
         let line = k.line(style);
-        if style.dashed {
+        if style.width > 0 && style.dashed {
             let dash = k.px(16.0);
             area.draw(&PathElement::new([(x_a, y), (x_a + dash, y)], line))?;
             area.draw(&PathElement::new([(x_b - dash, y), (x_b, y)], line))?;
-        } else {
+        } else if style.width > 0 {
             area.draw(&PathElement::new([(x_a, y), (x_b, y)], line))?;
+        }
+        if let Some(marker) = style.marker {
+            draw_marker(area, ((x_a + x_b) / 2, y), marker, style.rgb, k)?;
         }
         area.draw(&Text::new(
             label.to_string(),
@@ -538,8 +806,45 @@ mod tests {
             x: Axis::degrees("x [deg]", -180.0, 180.0),
             panels: vec![Panel {
                 y: Axis::fit("y", [-2.0, 2.0], false),
-                series: vec![series(1.0, 0), series(2.0, 8)],
+                series: vec![
+                    series(1.0, 0),
+                    series(2.0, 8),
+                    Series {
+                        label: "points".into(),
+                        style: LineStyle::points((0, 0, 0), Marker::Square),
+                        points: vec![(-90.0, -1.5), (0.0, 0.5), (90.0, 1.5)],
+                    },
+                    Series {
+                        label: "line + markers".into(),
+                        style: LineStyle::cycle(2).with_marker(Marker::Diamond).dashed(),
+                        points: vec![(-150.0, 1.0), (-120.0, 1.2), (150.0, -1.0)],
+                    },
+                ],
                 zero_line: true,
+                guides: vec![
+                    Guide::Band {
+                        x0: -200.0,
+                        x1: -100.0,
+                        label: "band".into(),
+                        rgb: (120, 120, 120),
+                    },
+                    Guide::Vertical {
+                        x: 45.0,
+                        label: "vertical".into(),
+                        style: LineStyle::cycle(1).dashed(),
+                    },
+                    Guide::Horizontal {
+                        y: -1.0,
+                        label: "horizontal".into(),
+                        style: LineStyle::cycle(3),
+                    },
+                    // Outside the range: not drawn.
+                    Guide::Vertical {
+                        x: 500.0,
+                        label: "outside".into(),
+                        style: LineStyle::cycle(4),
+                    },
+                ],
             }],
             legend_title: Some("legend".into()),
             size_px: Some((600, 400)),
@@ -558,6 +863,13 @@ mod tests {
         assert_eq!(read("a.svg"), read("b.svg"));
         let svg = String::from_utf8(read("a.svg")).unwrap();
         assert!(svg.contains("test figure") && svg.contains("k = 2"));
+        // Guide labels are drawn inside the panel; one outside the range is not.
+        for label in ["band", "vertical", "horizontal", "points", "line + markers"] {
+            assert!(svg.contains(label), "{label}");
+        }
+        assert!(!svg.contains("outside"));
+        // Markers: the square's rectangles and the diamond's polygons.
+        assert!(svg.contains("<polygon"), "no marker polygons");
         // No temporary files are left behind.
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 4);
         let err = save(&figure(), &dir.path().join("c.jpg")).unwrap_err();

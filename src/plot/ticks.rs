@@ -55,6 +55,12 @@ impl Ticks {
         Ticks { step, major, minor }
     }
 
+    /// 1-2-5 ticks over exactly [lo, hi], at most `max_intervals` of them.
+    pub fn nice(lo: f64, hi: f64, max_intervals: usize) -> Ticks {
+        let (step, sub) = nice_step(hi - lo, max_intervals);
+        Ticks::with_step(lo, hi, step, sub)
+    }
+
     /// Ticks for an angle axis in degrees: 1-2-5 steps up to 10°, then 15°, 30°,
     /// 45°, 90° (so that ±180° reads in 45° steps), at most 10 intervals.
     pub fn degrees(lo_deg: f64, hi_deg: f64) -> Ticks {
@@ -180,6 +186,13 @@ mod tests {
             t.major,
             (-4..=4).map(|k| 5.0 * k as f64).collect::<Vec<_>>()
         );
+    }
+
+    #[test]
+    fn nice_ticks_over_an_exact_range() {
+        let t = Ticks::nice(0.0, 9.0, 8);
+        assert_eq!(t.step, 2.0);
+        assert_eq!(t.major, vec![0.0, 2.0, 4.0, 6.0, 8.0]);
     }
 
     #[test]

@@ -84,9 +84,13 @@ fn kind(v: &Value) -> &'static str {
 
 /// Set `key` (dotted) to the number `v` in `doc`.
 pub fn set_number(doc: &mut DocumentMut, key: &str, v: f64, integer: bool) -> Result<(), String> {
+    set_value(doc, key, toml_number(v, integer))
+}
+
+/// Set `key` (dotted) to `value` in `doc` (a number, string, array or inline table).
+pub fn set_value(doc: &mut DocumentMut, key: &str, value: Value) -> Result<(), String> {
     let segments: Vec<&str> = key.split('.').collect();
-    let new = toml_number(v, integer);
-    set_in_table(doc.as_table_mut(), &segments, new, key, 0)
+    set_in_table(doc.as_table_mut(), &segments, value, key, 0)
 }
 
 fn not_a_table(key: &str, segments: &[&str], depth: usize, what: &str) -> String {

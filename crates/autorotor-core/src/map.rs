@@ -447,7 +447,9 @@ impl<'a> ColumnScanner<'a> {
             let near = predicted.and_then(|w| {
                 let d = PREDICTED_BRACKET * w;
                 let (lo, hi) = ((w - d).max(w0), (w + d).min(w1));
-                (lo < hi).then(|| coarse.refine(lo, hi).ok().flatten()).flatten()
+                (lo < hi)
+                    .then(|| coarse.refine(lo, hi).ok().flatten())
+                    .flatten()
             });
             let Some(rough) = near.or_else(|| coarse.refine(w0, w1).ok().flatten()) else {
                 continue;

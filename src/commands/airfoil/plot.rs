@@ -155,11 +155,13 @@ fn figure(title: &str, curves: &[Curve], s: &Sampled, range: (f64, f64)) -> Figu
                 y: Axis::fit("lift coefficient c_l", all(|v| v.0), false),
                 series: series(|v| v.0),
                 zero_line: true,
+                guides: Vec::new(),
             },
             Panel {
                 y: Axis::fit("drag coefficient c_d", all(|v| v.1), true),
                 series: series(|v| v.1),
                 zero_line: false,
+                guides: Vec::new(),
             },
         ],
         legend_title: None,
