@@ -165,8 +165,10 @@ fn autorotation_trim_30ft(bencher: divan::Bencher) {
 /// The paper's Table 3 map: the 3 ft model (shipped NACA 0012, c_d,min
 /// raised to 0.016) at V = 60 ft/s, θ0 = 0°, 1°, 2° × 40 shaft angles from
 /// 24° to 0°, each with all its equilibria in 150–3000 rpm
-/// ([`autorotor_core::map::shaft_angle_map`]); the collectives on two threads.
-#[divan::bench(sample_count = 5)]
+/// ([`autorotor_core::map::shaft_angle_map`]). On two threads: each
+/// collective's sweep is split at mid-range into two sweeps (each warm-started
+/// along its own angles), three per thread.
+#[divan::bench(sample_count = 10)]
 fn table3_map_3x40(bencher: divan::Bencher) {
     use autorotor_core::map::{shaft_angle_map, MapOptions};
     let p = presets::find("model-3ft").unwrap();
@@ -185,14 +187,19 @@ fn table3_map_3x40(bencher: divan::Bencher) {
     let angles: Vec<f64> = (0..40)
         .map(|k| deg_to_rad(24.0 - 24.0 * k as f64 / 39.0))
         .collect();
-    let map = |theta0_deg: f64| {
+    let (upper, lower) = angles.split_at(20);
+    let map = |theta0_deg: f64, angles: &[f64]| {
         let man = Maneuver::steady(0.0, 60.0 * 0.3048, deg_to_rad(theta0_deg));
-        shaft_angle_map(&m, &man, &angles, &options).unwrap().len()
+        shaft_angle_map(&m, &man, angles, &options).unwrap().len()
     };
+    // The lower halves (the fold, slow rotors) cost more: each thread gets
+    // upper and lower halves in turn.
+    let a = || map(0.0, upper) + map(1.0, lower) + map(2.0, upper);
+    let b = || map(0.0, lower) + map(1.0, upper) + map(2.0, lower);
     bencher.bench_local(|| {
         std::thread::scope(|s| {
-            let other = s.spawn(|| map(0.0) + map(2.0));
-            map(1.0) + other.join().unwrap()
+            let other = s.spawn(b);
+            a() + other.join().unwrap()
         })
     });
 }

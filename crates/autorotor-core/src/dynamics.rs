@@ -456,6 +456,23 @@ impl OdeSystem for RotorSystem<'_> {
     /// $\dot x = f(t, x)$: ψ̇ = Ω, Ω̇ from (R-*), v̇_i from the inflow model,
     /// β̇_n, β̈_n from (F-*).
     fn rhs(&self, t_s: f64, x: &[f64], dx: &mut [f64]) {
+        self.derivatives(t_s, x, dx);
+    }
+}
+
+impl RotorSystem<'_> {
+    /// The right-hand side, as [`OdeSystem::rhs`], and the net torque of
+    /// the rotor-speed equation at (t, x) ([`RotorSystem::rotor_torque_balance`]),
+    /// N·m, from the same blade loads: the integrand of a trim's ⟨Q⟩.
+    pub fn rhs_with_net_torque(&self, t_s: f64, x: &[f64], dx: &mut [f64]) -> f64 {
+        let aero_torque_nm = self.derivatives(t_s, x, dx);
+        let u = self.inputs(t_s);
+        self.rotor_torque_balance(&u, x, aero_torque_nm).0
+    }
+
+    /// Fills dx and returns the aerodynamic torque, N·m.
+    #[inline]
+    fn derivatives(&self, t_s: f64, x: &[f64], dx: &mut [f64]) -> f64 {
         let m = self.model;
         let b = m.rotor.blades;
         let u = self.inputs(t_s);
@@ -495,5 +512,6 @@ impl OdeSystem for RotorSystem<'_> {
             ),
             _ => 0.0,
         };
+        torque
     }
 }

@@ -146,6 +146,8 @@ pub struct TorqueAnalysis<'a> {
     /// Converged trims by exact rotor speed (Brent re-evaluates its
     /// bracket's ends; its last evaluation is usually the root).
     trims: Vec<PeriodicTrim>,
+    /// ⟨Q⟩ of net-torque-only trims by exact rotor speed.
+    torques: Vec<(f64, f64)>,
     /// Inside a bracket being refined every trim warm-starts from the
     /// nearest converged one, however far (the bracket's ends are on the
     /// branch being followed).
@@ -159,6 +161,7 @@ impl<'a> TorqueAnalysis<'a> {
             options,
             cache: Vec::new(),
             trims: Vec::new(),
+            torques: Vec::new(),
             warm_from_any: false,
         }
     }
@@ -191,16 +194,7 @@ impl<'a> TorqueAnalysis<'a> {
         if let Some(t) = self.trims.iter().find(|t| t.omega_rad_s == omega_rad_s) {
             return Ok(t.clone());
         }
-        let guess = self
-            .cache
-            .iter()
-            .min_by(|a, b| {
-                (a.0 - omega_rad_s)
-                    .abs()
-                    .total_cmp(&(b.0 - omega_rad_s).abs())
-            })
-            .filter(|(w, _)| self.warm_from_any || (w / omega_rad_s - 1.0).abs() < 0.02)
-            .map(|(_, s)| s.clone());
+        let guess = self.warm_start(omega_rad_s);
         let result = match guess {
             Some(g) => self
                 .trimmer
@@ -214,9 +208,40 @@ impl<'a> TorqueAnalysis<'a> {
         result
     }
 
-    /// ⟨Q⟩ at Ω (one warm-started trim), N·m.
+    /// The state to warm-start a trim at Ω from (see [`TorqueAnalysis::trim`]).
+    fn warm_start(&self, omega_rad_s: f64) -> Option<Vec<f64>> {
+        self.cache
+            .iter()
+            .min_by(|a, b| {
+                (a.0 - omega_rad_s)
+                    .abs()
+                    .total_cmp(&(b.0 - omega_rad_s).abs())
+            })
+            .filter(|(w, _)| self.warm_from_any || (w / omega_rad_s - 1.0).abs() < 0.02)
+            .map(|(_, s)| s.clone())
+    }
+
+    /// ⟨Q⟩ at Ω, N·m: a warm-started trim without its other outputs (the
+    /// same value as [`TorqueAnalysis::trim`]'s `averages.net_torque_nm`).
     pub fn net_torque(&mut self, omega_rad_s: f64) -> Result<f64, TrimError> {
-        self.trim(omega_rad_s).map(|t| t.averages.net_torque_nm)
+        if let Some(t) = self.trims.iter().find(|t| t.omega_rad_s == omega_rad_s) {
+            return Ok(t.averages.net_torque_nm);
+        }
+        if let Some(&(_, q)) = self.torques.iter().find(|(w, _)| *w == omega_rad_s) {
+            return Ok(q);
+        }
+        let guess = self.warm_start(omega_rad_s);
+        let result = match guess {
+            Some(g) => self
+                .trimmer
+                .net_torque(omega_rad_s, Some(&g))
+                .or_else(|_| self.trimmer.net_torque(omega_rad_s, None)),
+            None => self.trimmer.net_torque(omega_rad_s, None),
+        };
+        let (q, state) = result?;
+        self.cache.push((omega_rad_s, state));
+        self.torques.push((omega_rad_s, q));
+        Ok(q)
     }
 
     /// ⟨Q⟩ at each rotor speed (in the order given).

@@ -11,7 +11,7 @@ use crate::dynamics::{Maneuver, RotorModel};
 use crate::equilibria::{
     hump_speed, Equilibrium, EquilibriumOptions, Release, Stability, TorqueAnalysis, TrimInput,
 };
-use crate::trim::{Chord, PeriodicTrim, TrimError, TrimOptions, Trimmer};
+use crate::trim::{Chord, TrimError, TrimOptions, Trimmer};
 
 /// Options of an equilibrium map.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -26,8 +26,10 @@ pub struct MapOptions {
     pub scan_trim: TrimOptions,
     /// Trim options of the roots found from the scan.
     pub root_trim: TrimOptions,
-    /// Gauss points (on [x_c, B], on [B, 1]) of the scan and its roots.
+    /// Gauss points (on [x_c, B], on [B, 1]) of the scan.
     pub scan_quadrature: (usize, usize),
+    /// Gauss points of the roots.
+    pub root_quadrature: (usize, usize),
     /// Refine each root again at `equilibrium.trim` (full accuracy; ~5× the
     /// time of the whole map).
     pub full_accuracy: bool,
@@ -43,7 +45,7 @@ impl MapOptions {
             omega_max_rad_s,
             scan_points: 16,
             scan_trim: TrimOptions {
-                step_rad: 3f64.to_radians(),
+                step_rad: 5f64.to_radians(),
                 tolerance: 1e-4,
                 accept_tolerance: 1e-3,
                 max_iterations: 12,
@@ -58,7 +60,8 @@ impl MapOptions {
                 max_march_revs: 5,
                 ..equilibrium.trim
             },
-            scan_quadrature: (12, 4),
+            scan_quadrature: (8, 3),
+            root_quadrature: (12, 4),
             full_accuracy: false,
             equilibrium,
         }
@@ -219,6 +222,9 @@ impl Memory {
     }
 }
 
+/// A scan point's ⟨Q⟩ (N·m) and periodic state.
+type ScanPoint = (f64, Vec<f64>);
+
 /// An equilibrium of the previous column(s), to predict where its branch
 /// crosses the next shaft angle.
 #[derive(Clone, Copy, Debug)]
@@ -236,6 +242,8 @@ struct ColumnScanner<'a> {
     model: &'a RotorModel,
     /// The model with the scan's quadrature.
     scan_model: &'a RotorModel,
+    /// The model with the roots' quadrature.
+    root_model: &'a RotorModel,
     maneuver: &'a Maneuver,
     options: MapOptions,
     omegas: Vec<f64>,
@@ -251,6 +259,7 @@ impl<'a> ColumnScanner<'a> {
     fn new(
         model: &'a RotorModel,
         scan_model: &'a RotorModel,
+        root_model: &'a RotorModel,
         maneuver: &'a Maneuver,
         options: &MapOptions,
     ) -> Self {
@@ -258,6 +267,7 @@ impl<'a> ColumnScanner<'a> {
         ColumnScanner {
             model,
             scan_model,
+            root_model,
             maneuver,
             options: *options,
             memory: vec![None; omegas.len()],
@@ -320,13 +330,13 @@ impl<'a> ColumnScanner<'a> {
         brief: &mut Trimmer,
         k: usize,
         shaft_angle_rad: f64,
-        above: Option<&PeriodicTrim>,
-    ) -> Option<Result<PeriodicTrim, TrimError>> {
+        above: Option<&ScanPoint>,
+    ) -> Option<Result<ScanPoint, TrimError>> {
         let w = self.omegas[k];
         match &self.memory[k] {
             Some(Memory::Failed) => above
-                .filter(|t| t.averages.net_torque_nm > 0.0)
-                .map(|t| brief.trim(w, Some(&t.state))),
+                .filter(|t| t.0 > 0.0)
+                .map(|t| brief.net_torque(w, Some(&t.1))),
             Some(m @ Memory::Converged { chord, .. }) => {
                 if let Some(c) = chord {
                     trimmer.set_chord(c.clone());
@@ -334,15 +344,15 @@ impl<'a> ColumnScanner<'a> {
                 let guess = m.predict(shaft_angle_rad);
                 Some(
                     trimmer
-                        .trim(w, guess.as_deref())
-                        .or_else(|_| trimmer.trim(w, None)),
+                        .net_torque(w, guess.as_deref())
+                        .or_else(|_| trimmer.net_torque(w, None)),
                 )
             }
             None => Some(match above {
                 Some(t) => trimmer
-                    .trim(w, Some(&t.state))
-                    .or_else(|_| trimmer.trim(w, None)),
-                None => trimmer.trim(w, None),
+                    .net_torque(w, Some(&t.1))
+                    .or_else(|_| trimmer.net_torque(w, None)),
+                None => trimmer.net_torque(w, None),
             }),
         }
     }
@@ -365,21 +375,21 @@ impl<'a> ColumnScanner<'a> {
             omega_tolerance: 1e-5,
             ..self.options.equilibrium
         };
-        let mut coarse = TorqueAnalysis::new(self.scan_model, &m, coarse_options);
+        let mut coarse = TorqueAnalysis::new(self.root_model, &m, coarse_options);
         let mut fine = TorqueAnalysis::new(self.model, &m, self.options.equilibrium);
         // Scanned from the top: the flapping is best damped at high Ω.
         let n = self.omegas.len();
         let mut curve: Vec<(f64, Option<f64>)> = vec![(0.0, None); n];
         let mut chords: Vec<Option<Chord>> = vec![None; n];
-        let mut above: Option<PeriodicTrim> = None;
+        let mut above: Option<ScanPoint> = None;
         for k in (0..n).rev() {
             let w = self.omegas[k];
             let result = self.scan_trim(&mut scan, &mut brief, k, shaft_angle_rad, above.as_ref());
             chords[k] = scan.chord().cloned();
             match result {
                 Some(Ok(t)) => {
-                    curve[k] = (w, Some(t.averages.net_torque_nm));
-                    coarse.remember(t.clone());
+                    curve[k] = (w, Some(t.0));
+                    coarse.remember_state(w, t.1.clone());
                     let before = match self.memory[k].take() {
                         Some(Memory::Converged {
                             shaft_angle_rad,
@@ -390,7 +400,7 @@ impl<'a> ColumnScanner<'a> {
                     };
                     self.memory[k] = Some(Memory::Converged {
                         shaft_angle_rad,
-                        state: t.state.clone(),
+                        state: t.1.clone(),
                         before,
                         chord: scan.chord().cloned(),
                     });
@@ -489,9 +499,10 @@ impl<'a> ColumnScanner<'a> {
     }
 }
 
-fn scan_model(model: &RotorModel, options: &MapOptions) -> RotorModel {
-    let (n_lift, n_tip) = options.scan_quadrature;
-    model.clone().with_quadrature(n_lift, n_tip)
+/// The model at the scan's and at the roots' quadrature.
+fn reduced_models(model: &RotorModel, options: &MapOptions) -> (RotorModel, RotorModel) {
+    let with = |(n_lift, n_tip): (usize, usize)| model.clone().with_quadrature(n_lift, n_tip);
+    (with(options.scan_quadrature), with(options.root_quadrature))
 }
 
 /// The equilibria at one shaft angle (`maneuver`'s other inputs at t = 0).
@@ -501,8 +512,8 @@ pub fn map_column(
     shaft_angle_rad: f64,
     options: &MapOptions,
 ) -> Result<MapColumn, TrimError> {
-    let scan_model = scan_model(model, options);
-    ColumnScanner::new(model, &scan_model, maneuver, options).column(shaft_angle_rad)
+    let (scan_model, root_model) = reduced_models(model, options);
+    ColumnScanner::new(model, &scan_model, &root_model, maneuver, options).column(shaft_angle_rad)
 }
 
 /// The equilibria at each shaft angle, in the order given. The columns are
@@ -515,8 +526,8 @@ pub fn shaft_angle_map(
     shaft_angles_rad: &[f64],
     options: &MapOptions,
 ) -> Result<Vec<MapColumn>, TrimError> {
-    let scan_model = scan_model(model, options);
-    let mut scanner = ColumnScanner::new(model, &scan_model, maneuver, options);
+    let (scan_model, root_model) = reduced_models(model, options);
+    let mut scanner = ColumnScanner::new(model, &scan_model, &root_model, maneuver, options);
     shaft_angles_rad
         .iter()
         .map(|&a| scanner.column(a))
@@ -545,8 +556,8 @@ pub fn minimum_shaft_angle_map(
     tolerance_rad: f64,
 ) -> Result<(Vec<MapColumn>, Option<MinimumAngle>), TrimError> {
     let max_mu = options.equilibrium.max_autorotation_advance_ratio;
-    let scan_model = scan_model(model, options);
-    let mut scanner = ColumnScanner::new(model, &scan_model, maneuver, options);
+    let (scan_model, root_model) = reduced_models(model, options);
+    let mut scanner = ColumnScanner::new(model, &scan_model, &root_model, maneuver, options);
     let mut columns = Vec::with_capacity(shaft_angles_rad.len());
     // The scanner just after each autorotating column, to bisect from.
     let mut after = Vec::with_capacity(shaft_angles_rad.len());

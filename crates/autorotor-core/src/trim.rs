@@ -24,7 +24,7 @@
 use crate::dynamics::{idx, Maneuver, RotorModel, RotorSystem};
 use crate::harmonics::{flap_harmonics, FlapHarmonics};
 use crate::inflow::InflowModel;
-use crate::integrate::Rk4;
+use crate::integrate::{OdeSystem, Rk4};
 use crate::simulate::initial_state;
 use crate::simulate::InitialConditions;
 use std::f64::consts::PI;
@@ -140,6 +140,34 @@ pub struct Trimmer<'a> {
     n_sub: usize,
     /// The last Jacobian computed and its rotor speed (a warm start's chord).
     last_jacobian: Option<Chord>,
+    /// ⟨Q⟩ over the last integrated segment, N·m.
+    segment_net_torque_nm: f64,
+}
+
+/// The rotor system with one more state, ∫ Q_net dt: integrated by the same
+/// RK4 steps from the same blade loads as the motion, it gives a segment's
+/// mean net torque to the integrator's order.
+struct WithTorqueIntegral<'s, 'a> {
+    sys: &'s RotorSystem<'a>,
+}
+
+impl OdeSystem for WithTorqueIntegral<'_, '_> {
+    fn dim(&self) -> usize {
+        self.sys.dim() + 1
+    }
+
+    fn rhs(&self, t_s: f64, x: &[f64], dx: &mut [f64]) {
+        let n = x.len() - 1;
+        dx[n] = self.sys.rhs_with_net_torque(t_s, &x[..n], &mut dx[..n]);
+    }
+}
+
+/// A converged periodic state (the unknowns at ψ = 0) and its ⟨Q⟩.
+struct Solution {
+    z: Vec<f64>,
+    net_torque_nm: f64,
+    iterations: usize,
+    residual: f64,
 }
 
 /// A Jacobian of the periodicity residual and the rotor speed it was formed
@@ -162,12 +190,13 @@ impl<'a> Trimmer<'a> {
             n_sub += 1; // so that ψ = 180° falls on a step of the recorded revolution
         }
         Trimmer {
-            rk: Rk4::new(model.state_len()),
-            x: vec![0.0; model.state_len()],
+            rk: Rk4::new(model.state_len() + 1),
+            x: vec![0.0; model.state_len() + 1],
             sys,
             options,
             n_sub,
             last_jacobian: None,
+            segment_net_torque_nm: f64::NAN,
         }
     }
 
@@ -212,15 +241,18 @@ impl<'a> Trimmer<'a> {
         self.load(omega, z);
         let h = 2.0 * PI / (b as f64 * self.n_sub as f64 * omega);
         let mut thrust_sum = 0.0;
+        let n_state = self.x.len() - 1;
+        let system = WithTorqueIntegral { sys: &self.sys };
         for k in 0..self.n_sub {
             if inflow == InflowModel::QuasiStatic {
-                thrust_sum += self.sys.total_loads(0.0, &self.x).thrust_n;
+                thrust_sum += self.sys.total_loads(0.0, &self.x[..n_state]).thrust_n;
             }
-            self.rk.step(&self.sys, k as f64 * h, h, &mut self.x);
+            self.rk.step(&system, k as f64 * h, h, &mut self.x);
         }
         if self.x.iter().any(|v| !v.is_finite()) {
             return Err(TrimError::NonFinite { omega_rad_s: omega });
         }
+        self.segment_net_torque_nm = self.x[n_state] / (self.n_sub as f64 * h);
         let (rate_scale, inflow_scale) = self.scales(omega);
         for n in 0..b {
             let next = (n + 1) % b;
@@ -246,6 +278,7 @@ impl<'a> Trimmer<'a> {
     /// Set the work state from unknowns z at ψ = 0.
     fn load(&mut self, omega: f64, z: &[f64]) {
         let b = self.model().blades();
+        self.x.fill(0.0);
         self.x[idx::PSI] = 0.0;
         self.x[idx::OMEGA] = omega;
         self.x[idx::BETA0..idx::BETA0 + 2 * b].copy_from_slice(&z[..2 * b]);
@@ -274,6 +307,25 @@ impl<'a> Trimmer<'a> {
         omega_rad_s: f64,
         guess: Option<&[f64]>,
     ) -> Result<PeriodicTrim, TrimError> {
+        let s = self.solve(omega_rad_s, guess)?;
+        Ok(self.record_revolution(omega_rad_s, &s.z, s.iterations, s.residual))
+    }
+
+    /// The revolution-mean net torque ⟨Q⟩ (N·m) of the periodic trim at Ω
+    /// and its periodic state vector, without the other outputs of
+    /// [`Trimmer::trim`] (one integration fewer).
+    pub fn net_torque(
+        &mut self,
+        omega_rad_s: f64,
+        guess: Option<&[f64]>,
+    ) -> Result<(f64, Vec<f64>), TrimError> {
+        let s = self.solve(omega_rad_s, guess)?;
+        self.load(omega_rad_s, &s.z);
+        let n_state = self.x.len() - 1;
+        Ok((s.net_torque_nm, self.x[..n_state].to_vec()))
+    }
+
+    fn solve(&mut self, omega_rad_s: f64, guess: Option<&[f64]>) -> Result<Solution, TrimError> {
         let omega = omega_rad_s;
         if !(omega.is_finite() && omega > 0.0) {
             return Err(TrimError::BadRotorSpeed(omega));
@@ -304,6 +356,7 @@ impl<'a> Trimmer<'a> {
             _ => None,
         };
         self.segment_residual(omega, &z, &mut r)?;
+        let mut net_torque_nm = self.segment_net_torque_nm;
         let mut norm = max_abs(&r);
         let mut iterations = 0;
         let mut marched = 0;
@@ -346,14 +399,15 @@ impl<'a> Trimmer<'a> {
                     if self.segment_residual(omega, &trial, &mut r_trial).is_ok()
                         && max_abs(&r_trial) < norm
                     {
-                        accepted = Some(trial);
+                        accepted = Some((trial, self.segment_net_torque_nm));
                         break;
                     }
                     lambda *= 0.5;
                 }
             }
             match accepted {
-                Some(trial) => {
+                Some((trial, q)) => {
+                    net_torque_nm = q;
                     let n_new = max_abs(&r_trial);
                     // Keep the Jacobian, with Broyden's rank-one update, while
                     // it converges fast; otherwise form a fresh one.
@@ -379,11 +433,17 @@ impl<'a> Trimmer<'a> {
                     self.march(omega, &mut z, 5 * b)?;
                     marched += 5;
                     self.segment_residual(omega, &z, &mut r)?;
+                    net_torque_nm = self.segment_net_torque_nm;
                     norm = max_abs(&r);
                 }
             }
         }
-        Ok(self.record_revolution(omega, &z, iterations, norm))
+        Ok(Solution {
+            z,
+            net_torque_nm,
+            iterations,
+            residual: norm,
+        })
     }
 
     /// Time-march `segments` × 1/b revolution from z (relabelling the blades).
@@ -443,7 +503,8 @@ impl<'a> Trimmer<'a> {
         let model = self.sys.model;
         let b = model.blades();
         self.load(omega, z);
-        let state = self.x.clone();
+        let n_state = self.x.len() - 1;
+        let state = self.x[..n_state].to_vec();
         // Rotor totals are 1/b-periodic and blade n over this segment is
         // blade 1 at ψ + 2π(n−1)/b: one segment gives the whole revolution.
         let n_sub = self.n_sub;
@@ -453,22 +514,24 @@ impl<'a> Trimmer<'a> {
         let disk = self.sys.disk_flow(&u);
         let mut avg = RevolutionAverages::default();
         let mut samples = vec![(0.0, 0.0); n_rev];
+        let system = WithTorqueIntegral { sys: &self.sys };
         for k in 0..n_sub {
-            let loads = self.sys.total_loads(0.0, &self.x);
-            let (net, _) = self.sys.rotor_torque_balance(&u, &self.x, loads.torque_nm);
+            let loads = self.sys.total_loads(0.0, &self.x[..n_state]);
             avg.thrust_n += loads.thrust_n;
             avg.h_force_n += loads.h_force_n;
             avg.side_force_n += loads.side_force_n;
             avg.aero_torque_nm += loads.torque_nm;
-            avg.net_torque_nm += net;
             avg.profile_power_w += loads.profile_power_w;
             avg.induced_velocity_m_s += self.x[idx::INFLOW];
             for n in 0..b {
                 let j = n * n_sub + k;
                 samples[j] = (2.0 * PI * j as f64 / n_rev as f64, self.x[idx::BETA0 + n]);
             }
-            self.rk.step(&self.sys, k as f64 * h, h, &mut self.x);
+            self.rk.step(&system, k as f64 * h, h, &mut self.x);
         }
+        // ⟨Q⟩ as the solution's: by RK4 along the segment (the sums above
+        // are rectangle rules at the step starts).
+        avg.net_torque_nm = self.x[n_state] / (n_sub as f64 * h);
         let flap_at_180 = samples[n_rev / 2].1;
         let v_end = self.x[idx::INFLOW];
         let n = n_sub as f64;
@@ -477,7 +540,6 @@ impl<'a> Trimmer<'a> {
             &mut avg.h_force_n,
             &mut avg.side_force_n,
             &mut avg.aero_torque_nm,
-            &mut avg.net_torque_nm,
             &mut avg.profile_power_w,
             &mut avg.induced_velocity_m_s,
         ] {
