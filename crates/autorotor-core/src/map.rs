@@ -461,7 +461,7 @@ impl<'a> ColumnScanner<'a> {
                     .then(|| coarse.refine(lo, hi).ok().flatten())
                     .flatten()
             });
-            let Some(rough) = near.or_else(|| coarse.refine(w0, w1).ok().flatten()) else {
+            let Some(rough) = near.or_else(|| refine_around(&mut coarse, w0, w1)) else {
                 continue;
             };
             if !self.options.full_accuracy {
@@ -477,7 +477,7 @@ impl<'a> ColumnScanner<'a> {
             let refined = match fine.refine((w - d).max(w0), (w + d).min(w1)) {
                 Ok(Some(e)) => Some(e),
                 // The full-accuracy root lies outside the narrow bracket.
-                _ => fine.refine(w0, w1).ok().flatten(),
+                _ => refine_around(&mut fine, w0, w1),
             };
             equilibria.extend(refined);
         }
@@ -497,6 +497,18 @@ impl<'a> ColumnScanner<'a> {
             failed_scan_points: curve.iter().filter(|p| p.1.is_none()).count(),
         })
     }
+}
+
+/// The root of a scan's sign change in [w0, w1] at `analysis`'s resolution.
+/// That resolution is finer than the scan's, so a root just inside one end
+/// can lie just outside it: then the bracket is extended by 1 % of Ω on that
+/// side.
+fn refine_around(analysis: &mut TorqueAnalysis, w0: f64, w1: f64) -> Option<Equilibrium> {
+    let extension = 0.01 * w1;
+    [(w0, w1), (w0 - extension, w0), (w1, w1 + extension)]
+        .into_iter()
+        .filter(|(lo, hi)| *lo > 0.0 && lo < hi)
+        .find_map(|(lo, hi)| analysis.refine(lo, hi).ok().flatten())
 }
 
 /// The model at the scan's and at the roots' quadrature.
