@@ -264,6 +264,9 @@ fn bad_cases(dir: &Path) -> Vec<(&'static str, String, &'static str)> {
     let with = |section: &str, lines: &str| {
         BASE.replace(&format!("[{section}]"), &format!("[{section}]\n{lines}"))
     };
+    // BASE has no [airfoil] table: one with these lines.
+    let airfoil =
+        |lines: &str| BASE.replace("[numerics]", &format!("[airfoil]\n{lines}\n\n[numerics]"));
     vec![
         ("wrong type", with("rotor", "radius_m = \"four\""), "rotor.radius_m"),
         ("negative radius", with("rotor", "radius_m = -4.0"), "rotor.radius_m"),
@@ -289,21 +292,10 @@ fn bad_cases(dir: &Path) -> Vec<(&'static str, String, &'static str)> {
             BASE.replace("flap_deg = 3.0", "flap_deg = [1.0, 2.0]"),
             "initial.flap_deg",
         ),
-        (
-            "drag offset out of range",
-            BASE.replace("[numerics]", "[airfoil]\nkind = \"shipped\"\ndrag_offset = 0.9\n\n[numerics]"),
-            "airfoil.drag_offset",
-        ),
-        (
-            "drag offset making drag negative",
-            BASE.replace("[numerics]", "[airfoil]\nkind = \"shipped\"\ndrag_offset = -0.04\n\n[numerics]"),
-            "airfoil.drag_offset",
-        ),
-        (
-            "drag offset on the parametric section",
-            BASE.replace("[numerics]", "[airfoil]\nkind = \"parametric\"\ndrag_offset = 0.01\n\n[numerics]"),
-            "airfoil.drag_offset",
-        ),
+        ("drag offset out of range", airfoil("kind = \"shipped\"\ndrag_offset = 0.9"), "airfoil.drag_offset"),
+        ("drag offset making drag negative", airfoil("kind = \"shipped\"\ndrag_offset = -0.04"), "airfoil.drag_offset"),
+        ("drag offset on the parametric section", airfoil("kind = \"parametric\"\ndrag_offset = 0.01"), "airfoil.drag_offset"),
+
         (
             "missing airfoil file",
             BASE.replace(

@@ -195,13 +195,7 @@ impl<'a> TorqueAnalysis<'a> {
             return Ok(t.clone());
         }
         let guess = self.warm_start(omega_rad_s);
-        let result = match guess {
-            Some(g) => self
-                .trimmer
-                .trim(omega_rad_s, Some(&g))
-                .or_else(|_| self.trimmer.trim(omega_rad_s, None)),
-            None => self.trimmer.trim(omega_rad_s, None),
-        };
+        let result = self.trimmer.trim_from(omega_rad_s, guess.as_deref());
         if let Ok(t) = &result {
             self.remember(t.clone());
         }
@@ -231,14 +225,9 @@ impl<'a> TorqueAnalysis<'a> {
             return Ok(q);
         }
         let guess = self.warm_start(omega_rad_s);
-        let result = match guess {
-            Some(g) => self
-                .trimmer
-                .net_torque(omega_rad_s, Some(&g))
-                .or_else(|_| self.trimmer.net_torque(omega_rad_s, None)),
-            None => self.trimmer.net_torque(omega_rad_s, None),
-        };
-        let (q, state) = result?;
+        let (q, state) = self
+            .trimmer
+            .net_torque_from(omega_rad_s, guess.as_deref())?;
         self.cache.push((omega_rad_s, state));
         self.torques.push((omega_rad_s, q));
         Ok(q)

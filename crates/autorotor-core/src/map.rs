@@ -342,18 +342,9 @@ impl<'a> ColumnScanner<'a> {
                     trimmer.set_chord(c.clone());
                 }
                 let guess = m.predict(shaft_angle_rad);
-                Some(
-                    trimmer
-                        .net_torque(w, guess.as_deref())
-                        .or_else(|_| trimmer.net_torque(w, None)),
-                )
+                Some(trimmer.net_torque_from(w, guess.as_deref()))
             }
-            None => Some(match above {
-                Some(t) => trimmer
-                    .net_torque(w, Some(&t.1))
-                    .or_else(|_| trimmer.net_torque(w, None)),
-                None => trimmer.net_torque(w, None),
-            }),
+            None => Some(trimmer.net_torque_from(w, above.map(|t| t.1.as_slice()))),
         }
     }
 

@@ -311,6 +311,32 @@ impl<'a> Trimmer<'a> {
         Ok(self.record_revolution(omega_rad_s, &s.z, s.iterations, s.residual))
     }
 
+    /// [`Trimmer::trim`] warm-started from `guess` when there is one, and
+    /// cold when there is none or the warm start fails (the flapping may
+    /// have left the branch the guess is on).
+    pub fn trim_from(
+        &mut self,
+        omega_rad_s: f64,
+        guess: Option<&[f64]>,
+    ) -> Result<PeriodicTrim, TrimError> {
+        match guess.map(|g| self.trim(omega_rad_s, Some(g))) {
+            Some(Ok(t)) => Ok(t),
+            _ => self.trim(omega_rad_s, None),
+        }
+    }
+
+    /// [`Trimmer::net_torque`], warm or cold as [`Trimmer::trim_from`].
+    pub fn net_torque_from(
+        &mut self,
+        omega_rad_s: f64,
+        guess: Option<&[f64]>,
+    ) -> Result<(f64, Vec<f64>), TrimError> {
+        match guess.map(|g| self.net_torque(omega_rad_s, Some(g))) {
+            Some(Ok(t)) => Ok(t),
+            _ => self.net_torque(omega_rad_s, None),
+        }
+    }
+
     /// The revolution-mean net torque ⟨Q⟩ (N·m) of the periodic trim at Ω
     /// and its periodic state vector, without the other outputs of
     /// [`Trimmer::trim`] (one integration fewer).
