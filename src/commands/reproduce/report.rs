@@ -40,12 +40,29 @@ fn html_escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// Escaped text with `code` spans as `<code>`.
+/// Escaped text with `code` spans as `<code>` and *emphasis* as `<em>`.
 fn html_inline(s: &str) -> String {
     let mut out = String::new();
     for (i, part) in s.split('`').enumerate() {
         if i % 2 == 1 {
             out.push_str(&format!("<code>{}</code>", html_escape(part)));
+        } else {
+            out.push_str(&html_emphasis(part));
+        }
+    }
+    out
+}
+
+/// Escaped text with pairs of `*` as `<em>` (an unpaired `*` stays).
+fn html_emphasis(s: &str) -> String {
+    let parts: Vec<&str> = s.split('*').collect();
+    if parts.len() % 2 == 0 {
+        return html_escape(s);
+    }
+    let mut out = String::new();
+    for (i, part) in parts.iter().enumerate() {
+        if i % 2 == 1 {
+            out.push_str(&format!("<em>{}</em>", html_escape(part)));
         } else {
             out.push_str(&html_escape(part));
         }
@@ -185,6 +202,10 @@ mod tests {
         assert!(md.contains("![Fig. 13](fig13.png)"), "{md}");
         let html = doc.html(&[Block::Paragraph("extra".into())]);
         assert!(html.contains("<p>a <code>b&lt;c</code> d</p>"), "{html}");
+        assert_eq!(
+            html_inline("an *em* and `*` 2*3"),
+            "an <em>em</em> and <code>*</code> 2*3"
+        );
         assert!(html.contains("<td class=\"fail\">FAIL</td>"), "{html}");
         assert!(html.contains("<img src=\"fig13.png\"") && html.contains("<p>extra</p>"));
     }
