@@ -452,7 +452,8 @@ impl<'a> ColumnScanner<'a> {
                     .then(|| coarse.refine(lo, hi).ok().flatten())
                     .flatten()
             });
-            let Some(rough) = near.or_else(|| refine_around(&mut coarse, w0, w1)) else {
+            let Some(rough) = near.or_else(|| refine_around(&mut coarse, w0, w1, &self.options))
+            else {
                 continue;
             };
             if !self.options.full_accuracy {
@@ -468,7 +469,7 @@ impl<'a> ColumnScanner<'a> {
             let refined = match fine.refine((w - d).max(w0), (w + d).min(w1)) {
                 Ok(Some(e)) => Some(e),
                 // The full-accuracy root lies outside the narrow bracket.
-                _ => refine_around(&mut fine, w0, w1),
+                _ => refine_around(&mut fine, w0, w1, &self.options),
             };
             equilibria.extend(refined);
         }
@@ -493,10 +494,17 @@ impl<'a> ColumnScanner<'a> {
 /// The root of a scan's sign change in [w0, w1] at `analysis`'s resolution.
 /// That resolution is finer than the scan's, so a root just inside one end
 /// can lie just outside it: then the bracket is extended by 1 % of Ω on that
-/// side.
-fn refine_around(analysis: &mut TorqueAnalysis, w0: f64, w1: f64) -> Option<Equilibrium> {
+/// side, within the map's rotor-speed range.
+fn refine_around(
+    analysis: &mut TorqueAnalysis,
+    w0: f64,
+    w1: f64,
+    options: &MapOptions,
+) -> Option<Equilibrium> {
     let extension = 0.01 * w1;
-    [(w0, w1), (w0 - extension, w0), (w1, w1 + extension)]
+    let below = (w0 - extension).max(options.omega_min_rad_s);
+    let above = (w1 + extension).min(options.omega_max_rad_s);
+    [(w0, w1), (below, w0), (w1, above)]
         .into_iter()
         .filter(|(lo, hi)| *lo > 0.0 && lo < hi)
         .find_map(|(lo, hi)| analysis.refine(lo, hi).ok().flatten())
