@@ -184,6 +184,11 @@ impl<'a> TorqueAnalysis<'a> {
         self.trimmer.set_chord(chord);
     }
 
+    /// The last Jacobian formed or updated by this analysis's trims.
+    pub fn chord(&self) -> Option<&Chord> {
+        self.trimmer.chord()
+    }
+
     /// Periodic trim at Ω, warm-started from the nearest converged trim if
     /// one lies within 2 % (root refinement). Farther apart, trims start cold
     /// (flat rotor, time-marched): near stall the flapping can have two

@@ -250,6 +250,8 @@ struct ColumnScanner<'a> {
     memory: Vec<Option<Memory>>,
     /// Equilibria of the last two columns.
     branches: [Vec<BranchPoint>; 2],
+    /// The Jacobians of the last column's root trims, by rotor speed.
+    root_chords: Vec<(f64, Chord)>,
 }
 
 /// Half-width of the bracket around a predicted root, relative.
@@ -273,6 +275,7 @@ impl<'a> ColumnScanner<'a> {
             memory: vec![None; omegas.len()],
             omegas,
             branches: [Vec::new(), Vec::new()],
+            root_chords: Vec::new(),
         }
     }
 
@@ -439,11 +442,22 @@ impl<'a> ColumnScanner<'a> {
         }
         brackets.sort_by(|a, b| a.1 .0.total_cmp(&b.1 .0));
         let mut equilibria = Vec::new();
+        let mut root_chords = Vec::new();
         for (k, (w0, q0), (w1, q1)) in brackets {
-            if let Some(c) = &chords[k] {
+            let predicted = self.predict_root(shaft_angle_rad, w0, w1, q0 > q1);
+            // The chord of the root trim nearest in Ω at the last shaft
+            // angle (the roots' own resolution), else the scan's.
+            let target = predicted.unwrap_or(0.5 * (w0 + w1));
+            let chord = self
+                .root_chords
+                .iter()
+                .min_by(|a, b| (a.0 - target).abs().total_cmp(&(b.0 - target).abs()))
+                .filter(|(w, _)| (w / target - 1.0).abs() < 0.05)
+                .map(|(_, c)| c)
+                .or(chords[k].as_ref());
+            if let Some(c) = chord {
                 coarse.set_chord(c.clone());
             }
-            let predicted = self.predict_root(shaft_angle_rad, w0, w1, q0 > q1);
             // The narrow bracket stays inside the scan's sign change.
             let near = predicted.and_then(|w| {
                 let d = PREDICTED_BRACKET * w;
@@ -456,6 +470,9 @@ impl<'a> ColumnScanner<'a> {
             else {
                 continue;
             };
+            if let Some(c) = coarse.chord() {
+                root_chords.push((rough.omega_rad_s, c.clone()));
+            }
             if !self.options.full_accuracy {
                 equilibria.push(rough);
                 continue;
@@ -483,6 +500,7 @@ impl<'a> ColumnScanner<'a> {
             .collect();
         self.branches.swap(0, 1);
         self.branches[1] = points;
+        self.root_chords = root_chords;
         Ok(MapColumn {
             shaft_angle_rad,
             equilibria,
