@@ -207,17 +207,29 @@ impl<'a> TorqueAnalysis<'a> {
         result
     }
 
-    /// The state to warm-start a trim at Ω from (see [`TorqueAnalysis::trim`]).
+    /// The state to warm-start a trim at Ω from (see [`TorqueAnalysis::trim`]):
+    /// interpolated linearly in Ω between the nearest converged states below
+    /// and above, or the nearest one.
     fn warm_start(&self, omega_rad_s: f64) -> Option<Vec<f64>> {
-        self.cache
-            .iter()
-            .min_by(|a, b| {
-                (a.0 - omega_rad_s)
-                    .abs()
-                    .total_cmp(&(b.0 - omega_rad_s).abs())
-            })
-            .filter(|(w, _)| self.warm_from_any || (w / omega_rad_s - 1.0).abs() < 0.02)
-            .map(|(_, s)| s.clone())
+        let usable = |w: f64| self.warm_from_any || (w / omega_rad_s - 1.0).abs() < 0.02;
+        let nearest = |side: fn(f64, f64) -> bool| {
+            self.cache
+                .iter()
+                .filter(|(w, _)| side(*w, omega_rad_s) && usable(*w))
+                .min_by(|a, b| {
+                    (a.0 - omega_rad_s)
+                        .abs()
+                        .total_cmp(&(b.0 - omega_rad_s).abs())
+                })
+        };
+        match (nearest(|w, x| w <= x), nearest(|w, x| w > x)) {
+            (Some((w0, s0)), Some((w1, s1))) => {
+                let f = (omega_rad_s - w0) / (w1 - w0);
+                Some(s0.iter().zip(s1).map(|(a, b)| a + f * (b - a)).collect())
+            }
+            (Some((_, s)), None) | (None, Some((_, s))) => Some(s.clone()),
+            (None, None) => None,
+        }
     }
 
     /// ⟨Q⟩ at Ω, N·m: a warm-started trim without its other outputs (the
