@@ -456,7 +456,7 @@ impl OdeSystem for RotorSystem<'_> {
     /// $\dot x = f(t, x)$: ψ̇ = Ω, Ω̇ from (R-*), v̇_i from the inflow model,
     /// β̇_n, β̈_n from (F-*).
     fn rhs(&self, t_s: f64, x: &[f64], dx: &mut [f64]) {
-        self.derivatives(t_s, x, dx);
+        self.derivatives(&self.inputs(t_s), x, dx);
     }
 }
 
@@ -465,20 +465,19 @@ impl RotorSystem<'_> {
     /// the rotor-speed equation at (t, x) ([`RotorSystem::rotor_torque_balance`]),
     /// N·m, from the same blade loads: the integrand of a trim's ⟨Q⟩.
     pub fn rhs_with_net_torque(&self, t_s: f64, x: &[f64], dx: &mut [f64]) -> f64 {
-        let aero_torque_nm = self.derivatives(t_s, x, dx);
         let u = self.inputs(t_s);
+        let aero_torque_nm = self.derivatives(&u, x, dx);
         self.rotor_torque_balance(&u, x, aero_torque_nm).0
     }
 
     /// Fills dx and returns the aerodynamic torque, N·m.
     #[inline]
-    fn derivatives(&self, t_s: f64, x: &[f64], dx: &mut [f64]) -> f64 {
+    fn derivatives(&self, u: &Inputs, x: &[f64], dx: &mut [f64]) -> f64 {
         let m = self.model;
         let b = m.rotor.blades;
-        let u = self.inputs(t_s);
         let omega = x[idx::OMEGA];
         let v_i = self.induced_velocity(x);
-        let flow = self.blade_flow(&u, omega, v_i);
+        let flow = self.blade_flow(u, omega, v_i);
         let mut torque = 0.0;
         let mut thrust = 0.0;
         for n in 0..b {
@@ -499,13 +498,13 @@ impl RotorSystem<'_> {
             thrust += loads.thrust_n;
             dx[idx::BETA0 + n] = beta_dot;
             dx[idx::BETA0 + b + n] =
-                self.flap_acceleration(&u, omega, psi_n, beta, beta_dot, loads.flap_moment_nm);
+                self.flap_acceleration(u, omega, psi_n, beta, beta_dot, loads.flap_moment_nm);
         }
         dx[idx::PSI] = omega;
-        dx[idx::OMEGA] = self.rotor_acceleration(&u, x, torque);
+        dx[idx::OMEGA] = self.rotor_acceleration(u, x, torque);
         dx[idx::INFLOW] = match m.options.inflow {
             InflowModel::PittPeters if m.atmosphere.density_kg_m3 > 0.0 => pitt_peters_rate(
-                &self.disk_flow(&u),
+                &self.disk_flow(u),
                 v_i,
                 self.thrust_per_2rho_a(thrust),
                 m.rotor.radius_m,
