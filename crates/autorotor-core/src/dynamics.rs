@@ -462,8 +462,9 @@ impl OdeSystem for RotorSystem<'_> {
 
 impl RotorSystem<'_> {
     /// The right-hand side, as [`OdeSystem::rhs`], and the net torque of
-    /// the rotor-speed equation at (t, x) ([`RotorSystem::rotor_torque_balance`]),
-    /// N·m, from the same blade loads: the integrand of a trim's ⟨Q⟩.
+    /// the rotor-speed equation (equations.md §4, R-full) at (t, x)
+    /// ([`RotorSystem::rotor_torque_balance`]), N·m, from the same blade
+    /// loads: the integrand of a trim's ⟨Q⟩.
     pub fn rhs_with_net_torque(&self, t_s: f64, x: &[f64], dx: &mut [f64]) -> f64 {
         let u = self.inputs(t_s);
         let aero_torque_nm = self.derivatives(&u, x, dx);
