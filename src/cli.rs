@@ -67,10 +67,12 @@ const SWEEP_ABOUT: &str = "\
 Run a steady analysis at every point of a grid of configuration values.
 Each axis is `--param KEY=START:STOP:STEP` (START, START+STEP, … up to STOP) or
 `--values KEY=V1,V2,…`, KEY any dotted key with a number (`maneuver.shaft_angle_deg`,
-`atmosphere.density_kg_m3`, `rotor.hinge_offset_m`, `airfoil.cd0`,
-`maneuver.shaft_angle_deg.dip.depth`, …). Each value is written into the
-configuration as if it were in the file, and every point is resolved and checked
-like a configuration of its own.
+`atmosphere.density_kg_m3`, `rotor.hinge_offset_m`, `airfoil.cd0`, …). Each value
+is written into the configuration as if it were in the file, and every point is
+resolved and checked like a configuration of its own. The analyses are steady: they
+hold every schedule at its value at t = 0, so keys they never read (a dip's depth
+or timing, a table's knot times, maneuver.duration_s, numerics.settle_revs and
+output_every_steps) are refused rather than swept into identical rows.
 Grid order: the cartesian product of the axes in command-line order, row-major:
 the first axis varies slowest, the last fastest (with axis indices i1, i2, i3, …
 counted from 0 and axis lengths n2, n3, …, the point is i = (i1·n2 + i2)·n3 + i3 …).
@@ -79,7 +81,9 @@ Analyses, at each point:
   autorotation  free autorotation trim over the [equilibria] range
   equilibria    torque curve, equilibria, hump speed and release outcome
 Writes into DIR:
-  sweep.csv           the grid keys, then converged, rotor_speed_rpm, torques,
+  sweep.csv           the grid keys (a manoeuvre input by its history.csv name,
+                      shaft_angle_deg; any other key with `_` for `.`,
+                      rotor_radius_m), then converged, rotor_speed_rpm, torques,
                       coefficients, μ, λ, lift, drag, L/D, flap harmonics, β at 0° and
                       180° (…, hump_speed_rpm for equilibria) and error; a failed point
                       has empty numbers and its error
@@ -119,7 +123,12 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Run a time simulation and write its outputs into a directory.
-    #[command(long_about = SIMULATE_ABOUT, after_help = EXIT_CODES, after_long_help = simulate_long_help())]
+    #[command(
+        long_about = SIMULATE_ABOUT,
+        after_help = EXIT_CODES,
+        after_long_help = simulate_long_help(),
+        override_usage = "autorotor simulate [OPTIONS] --out <DIR> <CONFIG>\n       autorotor simulate --dry-run <CONFIG>"
+    )]
     Simulate(SimulateArgs),
     /// Periodic trim: at a fixed rotor speed, the free autorotation, or an inverse trim.
     #[command(long_about = TRIM_ABOUT, after_help = EXIT_CODES, after_long_help = steady_long_help())]
@@ -299,8 +308,8 @@ pub struct SweepArgs {
     /// Compute only shard K of N (1-based): the points i with i mod N = K − 1.
     #[arg(long, value_name = "K/N", value_parser = crate::sweep::grid::parse_shard)]
     pub shard: Option<crate::sweep::grid::Shard>,
-    /// Worker threads [default: the number of CPUs].
-    #[arg(long, short, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    /// Worker threads, 1 to 256 [default: the number of CPUs]; never more than the points.
+    #[arg(long, short, value_name = "N", value_parser = clap::value_parser!(u16).range(1..=crate::sweep::MAX_JOBS as i64))]
     pub jobs: Option<u16>,
     /// Print nothing on success (no progress bar, no summary line).
     #[arg(long, short)]
@@ -327,7 +336,8 @@ pub struct MergeArgs {
 pub struct SimulateArgs {
     /// Configuration file (TOML); `autorotor simulate --help` lists its keys.
     pub config: PathBuf,
-    /// Output directory (created if missing; existing output files are replaced).
+    /// Output directory, required (except with --dry-run); created if missing,
+    /// existing output files are replaced.
     #[arg(long, short, value_name = "DIR", required_unless_present = "dry_run")]
     pub out: Option<PathBuf>,
     /// Check the configuration and print it resolved (every value explicit); run nothing.
@@ -530,9 +540,9 @@ fn human_summary(res: &config::Resolved, o: &run::Outcome, out: &Path) -> String
         },
     );
     if let Some(d) = o.last {
-        if let (Some(ct), Some(mu), Some(l)) = (d.c_t, d.mu, d.lambda) {
+        if let (Some(ct), Some(mu), Some(l)) = (d.c_t, d.mu, d.inflow_ratio) {
             text.push_str(&format!(
-                "  final: C_T = {}, mu = {}, lambda = {}\n",
+                "  final: C_T = {}, mu = {}, inflow ratio λ = {}\n",
                 sig(ct, 4),
                 sig(mu, 4),
                 sig(l, 4)

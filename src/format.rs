@@ -75,6 +75,25 @@ pub fn toml_float(v: f64) -> String {
     }
 }
 
+/// A number for messages and the terminal, with the precision it has: the
+/// exact shortest text when that is short (a user's `36.48`, `1e300`), else
+/// 7 significant digits (a solved `4.245791295304846` shows as `4.245791`).
+pub fn terse(v: f64) -> String {
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let exact = shortest(v);
+    if exact.len() <= 12 {
+        return exact;
+    }
+    let cut = significant(v, 7);
+    if cut.contains('.') && !cut.contains('e') {
+        cut.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        cut
+    }
+}
+
 /// `v` with `digits` significant digits (for messages and the terminal;
 /// not exact).
 pub fn significant(v: f64, digits: usize) -> String {
@@ -160,6 +179,15 @@ pub fn user_units(si: f64, to_user: impl Fn(f64) -> f64, to_si: impl Fn(f64) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn terse_keeps_short_numbers_and_cuts_float_noise() {
+        assert_eq!(terse(36.48), "36.48");
+        assert_eq!(terse(4.245791295304846), "4.245791");
+        assert_eq!(terse(0.09144000000000001), "0.09144");
+        assert_eq!(terse(1e300), "1e300");
+        assert_eq!(terse(-0.0), "0");
+    }
     use autorotor_core::units::{deg_to_rad, rad_s_to_rpm, rad_to_deg, rpm_to_rad_s};
 
     #[test]

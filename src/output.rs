@@ -55,13 +55,13 @@ pub fn history_header(blades: usize) -> Vec<String> {
             "h_force_n",
             "side_force_n",
             "aero_torque_nm",
-            "rotor_lift_n",
-            "rotor_drag_n",
+            "lift_n",
+            "drag_n",
             "c_t",
             "c_h",
             "c_q",
             "mu",
-            "lambda",
+            "inflow_ratio",
         ]
         .iter()
         .map(|s| s.to_string()),
@@ -76,13 +76,13 @@ pub struct Derived {
     pub h_force_n: f64,
     pub side_force_n: f64,
     pub aero_torque_nm: f64,
-    pub rotor_lift_n: f64,
-    pub rotor_drag_n: f64,
+    pub lift_n: f64,
+    pub drag_n: f64,
     pub c_t: Option<f64>,
     pub c_h: Option<f64>,
     pub c_q: Option<f64>,
     pub mu: Option<f64>,
-    pub lambda: Option<f64>,
+    pub inflow_ratio: Option<f64>,
 }
 
 /// Forces in wind axes and the nondimensional coefficients of a record.
@@ -100,8 +100,8 @@ pub fn derive(rec: &Record, model: &RotorModel) -> Derived {
         h_force_n: h,
         side_force_n: total.side_force_n * r.rotation.lateral_sign(),
         aero_torque_nm: total.torque_nm,
-        rotor_lift_n: t * ca - h * sa,
-        rotor_drag_n: t * sa + h * ca,
+        lift_n: t * ca - h * sa,
+        drag_n: t * sa + h * ca,
         ..Derived::default()
     };
     if tip_m_s.abs() >= MIN_TIP_SPEED_M_S {
@@ -110,7 +110,7 @@ pub fn derive(rec: &Record, model: &RotorModel) -> Derived {
         d.c_h = Some(h / q);
         d.c_q = Some(-total.torque_nm / (q * r.radius_m));
         d.mu = Some(u.airspeed_m_s * ca / tip_m_s);
-        d.lambda = Some((u.airspeed_m_s * sa - v_i) / tip_m_s);
+        d.inflow_ratio = Some((u.airspeed_m_s * sa - v_i) / tip_m_s);
     }
     d
 }
@@ -166,13 +166,13 @@ pub fn history_row(
         csv_num(d.h_force_n),
         csv_num(d.side_force_n),
         csv_num(d.aero_torque_nm),
-        csv_num(d.rotor_lift_n),
-        csv_num(d.rotor_drag_n),
+        csv_num(d.lift_n),
+        csv_num(d.drag_n),
         csv_opt(d.c_t),
         csv_opt(d.c_h),
         csv_opt(d.c_q),
         csv_opt(d.mu),
-        csv_opt(d.lambda),
+        csv_opt(d.inflow_ratio),
     ]);
     cells.join(",")
 }
@@ -310,7 +310,7 @@ struct FlapExtremes {
 struct FinalCoefficients {
     c_t: Option<f64>,
     mu: Option<f64>,
-    lambda: Option<f64>,
+    inflow_ratio: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -378,7 +378,7 @@ pub fn summary_json(s: &Summary, input: &SummaryInput) -> String {
         final_coefficients: FinalCoefficients {
             c_t: last.c_t,
             mu: last.mu,
-            lambda: last.lambda,
+            inflow_ratio: last.inflow_ratio,
         },
     };
     let mut text = serde_json::to_string_pretty(&json).unwrap_or_else(|e| {

@@ -240,6 +240,24 @@ impl ConfigSource {
         Some(span.start..line_end)
     }
 
+    /// Every array value of the document (not arrays of tables), by path,
+    /// with its span, in document order.
+    pub fn arrays(&self) -> Vec<(String, Option<Range<usize>>)> {
+        fn walk(node: Node<'_>, prefix: &str, out: &mut Vec<(String, Option<Range<usize>>)>) {
+            if let Some(Value::Array(a)) = node.as_value() {
+                out.push((prefix.to_string(), a.span()));
+            }
+            for (segment, _, child) in node.children() {
+                walk(child, &join(prefix, &segment), out);
+            }
+        }
+        let mut out = Vec::new();
+        if let Some(root) = self.root() {
+            walk(root, "", &mut out);
+        }
+        out
+    }
+
     /// The innermost key path whose key or value covers `offset`.
     pub fn path_at(&self, offset: usize) -> Option<String> {
         fn walk(node: Node<'_>, prefix: &str, offset: usize) -> Option<String> {

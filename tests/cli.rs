@@ -86,7 +86,7 @@ fn assert_units_in_header(header: &str) {
     const SUFFIXES: [&str; 9] = [
         "_s", "_deg", "_rpm", "_rad_s", "_m_s", "_nm", "_n", "_deg_s", "_m_s2",
     ];
-    const DIMENSIONLESS: [&str; 6] = ["c_t", "c_h", "c_q", "mu", "lambda", "blade"];
+    const DIMENSIONLESS: [&str; 6] = ["c_t", "c_h", "c_q", "mu", "inflow_ratio", "blade"];
     for col in header.trim().split(',') {
         assert!(
             SUFFIXES.iter().any(|s| col.ends_with(s)) || DIMENSIONLESS.contains(&col),
@@ -95,10 +95,14 @@ fn assert_units_in_header(header: &str) {
     }
 }
 
+/// No value is NaN or infinite: no cell or JSON value reads as one (names
+/// such as `inflow_ratio` may contain the letters).
 fn assert_no_nan_or_inf(text: &str, what: &str) {
-    let lower = text.to_ascii_lowercase();
-    assert!(!lower.contains("nan"), "{what} contains NaN");
-    assert!(!lower.contains("inf"), "{what} contains inf");
+    for token in text.split(|c: char| c.is_whitespace() || ",:[]{}\"".contains(c)) {
+        let t = token.trim_start_matches(['+', '-']).to_ascii_lowercase();
+        assert!(t != "nan", "{what} contains NaN");
+        assert!(t != "inf" && t != "infinity", "{what} contains inf");
+    }
 }
 
 fn check_outputs(out: &Path, blades: usize) -> serde_json::Value {
@@ -820,10 +824,10 @@ fn trim_at_fixed_rpm_and_free_trim_are_consistent() {
     for key in [
         "a0_deg",
         "b1_deg",
-        "flap_0_deg",
-        "flap_180_deg",
+        "beta_psi0_deg",
+        "beta_psi180_deg",
         "c_q",
-        "lambda",
+        "inflow_ratio",
     ] {
         assert!(free["trim"][key].is_number(), "{key}");
     }
@@ -933,7 +937,7 @@ fn assert_steady_header(header: &str) {
         "release_outcome",
         "c_t",
         "c_h",
-        "lambda",
+        "inflow_ratio",
     ];
     for col in header.trim().split(',') {
         let ok = OTHER.contains(&col)
@@ -1063,10 +1067,11 @@ fn sweeps_are_deterministic_and_shards_merge_byte_for_byte() {
     assert_no_nan_or_inf(&csv, "sweep.csv");
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), 1 + 6);
-    assert!(lines[0].starts_with("maneuver.shaft_angle_deg,maneuver.airspeed_m_s,converged,"));
+    assert!(lines[0].starts_with("shaft_angle_deg,airspeed_m_s,converged,"));
+    assert!(!lines[0].contains('.'), "no dots in column names: {}", lines[0]);
     assert!(lines[0].ends_with(",error"));
-    assert!(lines[0].contains("lift_to_drag") && lines[0].contains("flap_180_deg"));
-    assert_steady_header(&lines[0].replace("maneuver.shaft_angle_deg", "shaft_angle_deg"));
+    assert!(lines[0].contains("lift_to_drag") && lines[0].contains("beta_psi180_deg"));
+    assert_steady_header(lines[0]);
     let grid_cells: Vec<String> = lines[1..]
         .iter()
         .map(|l| l.split(',').take(2).collect::<Vec<_>>().join(","))
@@ -1085,7 +1090,7 @@ fn sweeps_are_deterministic_and_shards_merge_byte_for_byte() {
     let json = json_file(&one.join("sweep.json"));
     assert_eq!(json["grid"]["points"], 6);
     assert_eq!(json["rows"].as_array().unwrap().len(), 6);
-    assert_eq!(json["rows"][3]["maneuver.airspeed_m_s"], 38.0);
+    assert_eq!(json["rows"][3]["airspeed_m_s"], 38.0);
 
     // Shards 1/2 and 2/2 (one in a directory of its own, one as a file) merge
     // into exactly the unsharded files.
@@ -1188,7 +1193,7 @@ fn equilibria_sweep_over_an_integer_key() {
         assert!(line.contains(",settles,"), "{line}");
     }
     let json = json_file(&out.join("sweep.json"));
-    assert_eq!(json["rows"][1]["numerics.lift_points"], 10.0);
+    assert_eq!(json["rows"][1]["numerics_lift_points"], 10.0);
     assert_eq!(json["rows"][0]["stable_equilibria"], 1);
 
     // Axes keep their command-line order, whichever flag gives them.
@@ -1207,7 +1212,7 @@ fn equilibria_sweep_over_an_integer_key() {
     );
     let csv = fs::read_to_string(ordered.join("sweep.csv")).unwrap();
     assert!(
-        csv.starts_with("maneuver.airspeed_m_s,maneuver.shaft_angle_deg,converged,"),
+        csv.starts_with("airspeed_m_s,shaft_angle_deg,converged,"),
         "{csv}"
     );
     assert!(

@@ -242,29 +242,45 @@ fn val_paper_fig13_minimum_and_recovery() {
 
 // Fig. 14b: "the rotor rpm has decreased from 380 down to approximately 335,
 // and shows little sign of recovery … does not show signs of a recovery to
-// the original rpm". Tolerance ±12 rpm; "little recovery": less than half of
-// the dip regained by the end of the run. Our rotor regains more than half of
-// it in the 5.5 s after the pitch-back, so the report marks that row FAIL;
-// what the model does reproduce: the minimum, and that the rotor is still far
-// below its original speed at the end.
+// the original rpm". The minimum: tolerance ±12 rpm.
 #[test]
-fn val_paper_fig14_minimum_and_slow_recovery() {
+fn val_paper_fig14_minimum() {
     let min = ours("fig14_min_rpm");
     assert!((min - 335.0).abs() <= 12.0, "{min} rpm");
     marked("fig14_min_rpm", true);
+    // It recovers much less than it fell: the dip is deeper than Fig. 13's.
+    let drop = 380.0 - min;
+    assert!(drop > 2.0 * (380.0 - ours("fig13_min_rpm")));
+}
+
+// Fig. 14b, "little sign of recovery": less than half of the dip regained by
+// the end of the run (the 6 s the paper plots). A known miss: our rotor
+// regains more than half of it in the 5.5 s after the pitch-back.
+#[test]
+#[ignore = "known miss: the 30 ft rotor regains 0.6-0.7 of its Fig. 14 dip by 6 s (paper: little recovery, < 0.5)"]
+fn val_paper_fig14_little_recovery() {
+    let fraction = ours("fig14_recovery");
+    assert!(fraction < 0.5, "regained {fraction} of the dip");
+}
+
+// Fig. 14b as the report states it: its label follows the fraction regained,
+// and the rotor is still far below its original speed at the end.
+#[test]
+fn report_paper_fig14_recovery() {
+    let min = ours("fig14_min_rpm");
     let fraction = ours("fig14_recovery");
     marked("fig14_recovery", fraction < 0.5);
-    let drop = 380.0 - min;
-    let end = min + fraction * drop;
+    let end = min + fraction * (380.0 - min);
     assert!(end < 380.0 - 12.0, "back to {end} rpm");
-    // It recovers much less than it fell: the dip is deeper than Fig. 13's.
-    assert!(drop > 2.0 * (380.0 - ours("fig13_min_rpm")));
 }
 
 // Table 3: minimum shaft angle for autorotation of the 3 ft model, 6.8°, 9°,
 // 10.8° at θ0 = 0°, 1°, 2°; none up to 24° at θ0 = 3° (the rotor, released at
 // about 800 rpm, slowed down: "the hump speed had to be greater than 800
-// rpm"). Tolerance ±2.5° each, increasing with θ0. By the paper's procedure
+// rpm"). Tolerance ±2.5° each, increasing with θ0. This test checks that the
+// report's rows say what its numbers say, and the trends; the agreement
+// itself is asserted by `val_paper_table3_*` in crates/autorotor-core/tests/map.rs.
+// By the paper's procedure
 // (released at 800 rpm) with yawed flow and the paper's theory drag
 // (c_d,min = 0.016) θ0 = 0° and 1° come out within tolerance, θ0 = 2° does not
 // autorotate (FAIL) and θ0 = 3° does not either (PASS); the shipped polar's
@@ -272,7 +288,7 @@ fn val_paper_fig14_minimum_and_slow_recovery() {
 // θ0 = 0° to 1°, more drag needs a larger angle at every collective, and at
 // θ0 = 3° the released rotor does not autorotate up to 24°.
 #[test]
-fn val_paper_table3_minimum_shaft_angle() {
+fn report_paper_table3_minimum_shaft_angle() {
     let paper = [6.8, 9.0, 10.8];
     for level in ["shipped", "cd016"] {
         for (k, p) in paper.iter().enumerate() {
@@ -328,7 +344,7 @@ fn val_paper_table3_minimum_shaft_angle() {
 // Fig. 11: the 6 ft rotor decelerating from 76 rad/s over 9 s (the curve's
 // values were lost): it starts at 76 rad/s and falls over every second.
 #[test]
-fn val_paper_fig11_decelerates() {
+fn report_paper_fig11_decelerates() {
     marked("fig11_deceleration", true);
     let text = check("fig11_deceleration")["ours"].as_str().unwrap();
     assert!(text.starts_with("76.0 → "), "{text}");
@@ -337,7 +353,7 @@ fn val_paper_fig11_decelerates() {
 // Fig. 12: the 6 ft rotor accelerating from just above its hump speed over
 // 11 s: a hump speed exists, and released 5 % above it the rotor speeds up.
 #[test]
-fn val_paper_fig12_accelerates_from_above_the_hump() {
+fn report_paper_fig12_accelerates_from_above_the_hump() {
     marked("fig12_acceleration", true);
     let text = check("fig12_acceleration")["ours"].as_str().unwrap();
     assert!(text.starts_with("hump speed "), "{text}");

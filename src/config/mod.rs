@@ -75,6 +75,7 @@ pub fn load_text(
     if let Some(e) = syntax {
         return Err(syntax_error(&src, &e));
     }
+    refuse_positional_tables(&src)?;
     let raw: raw::RawConfig = toml::from_str(&src.text).map_err(|e| toml_error(&src, &e))?;
     let resolved = resolve::resolve(&src, &raw, base_dir, purpose)?;
     Ok(Loaded { src, resolved })
@@ -138,6 +139,48 @@ fn syntax_error(src: &ConfigSource, e: &SyntaxError) -> ConfigError {
         )
     });
     err
+}
+
+/// Where a table is expected, an array is refused: serde would read it as
+/// the table's fields by position (`numerics = [1.0, 95.0, …]`), which no
+/// reader of the file could check. Arrays are values only of the keys that
+/// take lists (per-blade values, schedule knots, airfoil files).
+fn refuse_positional_tables(src: &ConfigSource) -> Result<(), ConfigError> {
+    for (path, span) in src.arrays() {
+        let Some(table) = expected_table(&path) else {
+            continue;
+        };
+        return Err(ConfigError::at(
+            src,
+            span,
+            &path,
+            format!("wrong type: expected {table}, found an array"),
+            "an array",
+        )
+        .with_help(format!(
+            "give the fields by name (`key = value`); an array's values by position are not accepted\n{}",
+            schema::describe(&path)
+        )));
+    }
+    Ok(())
+}
+
+/// What an array at `path` should have been, where that is a table.
+fn expected_table(path: &str) -> Option<String> {
+    let parts: Vec<&str> = path.split('.').collect();
+    match parts.as_slice() {
+        [section] if *section != "preset" && !section.contains('[') => Some(format!(
+            "a table (a `[{section}]` section or `{section} = {{ key = value, … }}`)"
+        )),
+        ["maneuver", input] if schema::info(path).is_some() && !input.contains('[') => {
+            Some("a number or a schedule table ({ t_s = […], values = […] } or { dip = { … } })".into())
+        }
+        ["maneuver", _, "dip"] => Some("a table { base, depth, start_s, down_s, hold_s, up_s }".into()),
+        ["airfoil", files] if files.starts_with("files[") => {
+            Some("a table { path = \"…\", re = … }".into())
+        }
+        _ => None,
+    }
 }
 
 /// "invalid type: string \"a\", expected f64" → "wrong type: expected a

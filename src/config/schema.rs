@@ -227,6 +227,28 @@ pub fn value_kind(path: &str) -> Option<ValueKind> {
     Some(ValueKind::Number)
 }
 
+/// Why a key cannot change a steady analysis's answer, for the keys whose
+/// values it never reads: the steady commands hold every schedule at its
+/// value at t = 0 and run no time history (`None`: the key may matter).
+pub fn unseen_by_steady(path: &str) -> Option<&'static str> {
+    match path {
+        "maneuver.duration_s" => return Some("the steady analyses run no time history"),
+        "numerics.output_every_steps" => return Some("it only thins the rows of a time history"),
+        "numerics.settle_revs" => return Some("it only settles a time simulation before t = 0"),
+        _ => {}
+    }
+    let schedule = SCHEDULES.iter().find(|s| path.starts_with(&format!("{s}.")))?;
+    let sub = &path[schedule.len() + 1..];
+    match sub {
+        "dip.base" => None,
+        s if s.starts_with("dip.") || s == "t_s" || s == "interpolation" => Some(
+            "the steady analyses hold each schedule at its value at t = 0, which only the \
+             dip's base (or a constant) sets",
+        ),
+        _ => None,
+    }
+}
+
 /// Every key that takes a number (for messages).
 pub fn numeric_keys() -> impl Iterator<Item = &'static str> {
     KEYS.iter()
@@ -320,6 +342,16 @@ mod tests {
         );
         assert_eq!(closest("zzz", ["radius_m"]), None);
         assert_eq!(paths_ending_with("radius_m"), vec!["rotor.radius_m"]);
+    }
+
+    #[test]
+    fn keys_steady_analyses_do_not_read() {
+        assert!(unseen_by_steady("maneuver.shaft_angle_deg.dip.depth").is_some());
+        assert!(unseen_by_steady("maneuver.airspeed_m_s.dip.up_s").is_some());
+        assert!(unseen_by_steady("maneuver.duration_s").is_some());
+        assert!(unseen_by_steady("maneuver.shaft_angle_deg.dip.base").is_none());
+        assert!(unseen_by_steady("maneuver.shaft_angle_deg").is_none());
+        assert!(unseen_by_steady("rotor.radius_m").is_none());
     }
 
     #[test]

@@ -1,5 +1,5 @@
 //! Figures: one or more stacked panels of line charts that share an x axis,
-//! with a common legend to their right, written as PNG or SVG.
+//! with a common legend under the title, written as PNG or SVG.
 //!
 //! A [`Figure`] has a title, an x [`Axis`] and [`Panel`]s (each a y axis and
 //! its [`Series`]); [`save`] renders it to `FILE.png` or `FILE.svg`. Series of
@@ -456,27 +456,11 @@ fn draw<DB: DrawingBackend>(
     ))
     .map_err(e)?;
 
-    // Legend column: as wide as its longest text.
+    // The legend: a strip under the title, its entries flowing across the
+    // figure's width (no column of white beside the panels).
     let entries = legend_entries(fig);
-    let legend_font = k.text(LEGEND_PX);
-    let mut text_w = 0u32;
-    for text in entries
-        .iter()
-        .map(|(l, _)| *l)
-        .chain(fig.legend_title.as_deref())
-    {
-        let (tw, _) = root.estimate_text_size(text, &legend_font).map_err(e)?;
-        text_w = text_w.max(tw);
-    }
-    // The estimate runs a few per cent short of the rendered glyphs.
-    let text_w = text_w + text_w / 20 + k.upx(4.0);
-    let legend_w = if entries.is_empty() {
-        0
-    } else {
-        text_w + k.upx(SAMPLE_LINE_PX + 64.0)
-    };
-    let (plots, legend) = body.split_horizontally(w.saturating_sub(legend_w));
-
+    let layout = legend_layout(root, fig, &entries, &k).map_err(e)?;
+    let (legend, plots) = body.split_vertically(layout.height);
     let n = fig.panels.len();
     let areas = plots.split_evenly((n.max(1), 1));
     let (x0, x1) = fig.x.range;
@@ -486,7 +470,7 @@ fn draw<DB: DrawingBackend>(
         let mut chart = ChartBuilder::on(area)
             .margin_top(k.px(12.0))
             .margin_left(k.px(8.0))
-            .margin_right(k.px(if legend_w == 0 { 36.0 } else { 20.0 }))
+            .margin_right(k.px(36.0))
             .margin_bottom(k.px(if last { 10.0 } else { 4.0 }))
             .x_label_area_size(k.px(if last { 80.0 } else { 44.0 }))
             .y_label_area_size(k.px(110.0))
@@ -552,6 +536,7 @@ fn draw<DB: DrawingBackend>(
         }
         // Labels at the top of the panel (vertical lines, bands) stack downwards.
         let mut row = 0;
+        let mut taken = Vec::new();
         for g in &panel.guides {
             let at_top = !matches!(g, Guide::Horizontal { .. });
             let drawn = draw_guide_label(
@@ -559,6 +544,8 @@ fn draw<DB: DrawingBackend>(
                 g,
                 (fig.x.range, panel.y.range),
                 if at_top { row } else { 0 },
+                &panel.series,
+                &mut taken,
                 &k,
             )
             .map_err(e)?;
@@ -568,10 +555,75 @@ fn draw<DB: DrawingBackend>(
         }
     }
 
-    if !entries.is_empty() {
-        draw_legend(&legend, fig, &entries, text_w, &k).map_err(e)?;
-    }
+    draw_legend(&legend, fig, &entries, &layout, &k).map_err(e)?;
     Ok(())
+}
+
+/// Where the legend's items go: rows of (item, x offset, width), the
+/// optional heading first, each row centred; and the strip's height.
+struct LegendLayout {
+    rows: Vec<Vec<(LegendItem, i32)>>,
+    row_widths: Vec<i32>,
+    height: u32,
+}
+
+#[derive(Clone, Copy)]
+enum LegendItem {
+    Heading,
+    Entry(usize),
+}
+
+fn legend_layout<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    fig: &Figure,
+    entries: &[(&str, LineStyle)],
+    k: &Scale,
+) -> Result<LegendLayout, DrawingAreaErrorKind<DB::ErrorType>> {
+    if entries.is_empty() {
+        return Ok(LegendLayout {
+            rows: Vec::new(),
+            row_widths: Vec::new(),
+            height: 0,
+        });
+    }
+    let font = k.text(LEGEND_PX);
+    // The estimate runs a few per cent short of the rendered glyphs.
+    let text_w = |t: &str| -> Result<i32, DrawingAreaErrorKind<DB::ErrorType>> {
+        let (w, _) = root.estimate_text_size(t, &font)?;
+        Ok((w + w / 20) as i32 + k.px(4.0))
+    };
+    let mut items = Vec::new();
+    if let Some(title) = &fig.legend_title {
+        items.push((LegendItem::Heading, text_w(&format!("{title}:"))?));
+    }
+    for (i, (label, _)) in entries.iter().enumerate() {
+        items.push((
+            LegendItem::Entry(i),
+            k.px(SAMPLE_LINE_PX + 12.0) + text_w(label)?,
+        ));
+    }
+    let (w, _) = root.dim_in_pixel();
+    let available = w as i32 - 2 * k.px(40.0);
+    let spacing = k.px(40.0);
+    let mut rows: Vec<Vec<(LegendItem, i32)>> = vec![Vec::new()];
+    let mut row_widths = vec![0];
+    for (item, width) in items {
+        let last = rows.len() - 1;
+        let x = row_widths[last] + if rows[last].is_empty() { 0 } else { spacing };
+        if !rows[last].is_empty() && x + width > available {
+            rows.push(vec![(item, 0)]);
+            row_widths.push(width);
+        } else {
+            rows[last].push((item, x));
+            row_widths[last] = x + width;
+        }
+    }
+    let height = k.upx(LEGEND_PX * 1.55) * rows.len() as u32 + k.upx(16.0);
+    Ok(LegendLayout {
+        rows,
+        row_widths,
+        height,
+    })
 }
 
 /// Guide labels' text size, pixels.
@@ -637,13 +689,18 @@ fn draw_marker<DB: DrawingBackend, CT: CoordTranslate>(
 }
 
 /// A guide's label inside the plotting area (`ranges`: the x and y ranges);
-/// a vertical line's or a band's goes `row` lines below the top. Returns
-/// whether it was drawn (it is not when the guide lies outside the ranges).
+/// a vertical line's or a band's goes `row` lines below the top. Of the
+/// places beside its line (left, middle or right end of a horizontal line;
+/// either side of a vertical one) it takes the one that covers the fewest
+/// points of the panel's `series`. Returns whether it was drawn (it is not
+/// when the guide lies outside the ranges).
 fn draw_guide_label<DB: DrawingBackend>(
     area: &DrawingArea<DB, Cartesian2d<TickedAxis, TickedAxis>>,
     guide: &Guide,
     ((x0, x1), (y0, y1)): ((f64, f64), (f64, f64)),
     row: i32,
+    series: &[Series],
+    taken: &mut Vec<[i32; 4]>,
     k: &Scale,
 ) -> Result<bool, DrawingAreaErrorKind<DB::ErrorType>> {
     let font = |rgb: (u8, u8, u8)| {
@@ -651,134 +708,151 @@ fn draw_guide_label<DB: DrawingBackend>(
             .into_font()
             .color(&RGBColor(rgb.0, rgb.1, rgb.2))
     };
-    let pad = k.px(7.0);
-    let top = pad + row * k.px(GUIDE_LABEL_PX * 1.3);
-    // Beside a line or band edge: to its right, or to its left in the right
-    // third of the panel.
-    let beside = |x: f64| {
-        if x > x0 + 0.67 * (x1 - x0) {
-            (-pad, HPos::Right)
-        } else {
-            (pad, HPos::Left)
-        }
-    };
-    let (at, offset, pos, style, label) = match guide {
-        Guide::Vertical { x, label, style } if (x0..=x1).contains(x) && !label.is_empty() => {
-            let (dx, h) = beside(*x);
-            (
-                (*x, y1),
-                (dx, top),
-                Pos::new(h, VPos::Top),
-                font(style.rgb),
-                label,
-            )
-        }
-        Guide::Horizontal { y, label, style } if (y0..=y1).contains(y) && !label.is_empty() => {
-            // Above the line, or below it near the top of the panel.
-            let (dy, v) = if *y > y0 + 0.85 * (y1 - y0) {
-                (pad / 2, VPos::Top)
-            } else {
-                (-pad / 2, VPos::Bottom)
-            };
-            (
-                (x0, *y),
-                (pad, dy),
-                Pos::new(HPos::Left, v),
-                font(style.rgb),
-                label,
-            )
-        }
+    let (label, rgb) = match guide {
+        Guide::Vertical { x, label, style } if (x0..=x1).contains(x) => (label, style.rgb),
+        Guide::Horizontal { y, label, style } if (y0..=y1).contains(y) => (label, style.rgb),
         Guide::Band {
             x0: a,
             x1: b,
             label,
             ..
-        } if a.max(x0) < b.min(x1) && !label.is_empty() => {
-            let a = a.max(x0);
-            let (dx, h) = beside(a);
-            (
-                (a, y1),
-                (dx, top),
-                Pos::new(h, VPos::Top),
-                font((40, 40, 40)),
-                label,
-            )
-        }
+        } if a.max(x0) < b.min(x1) => (label, (40, 40, 40)),
         _ => return Ok(false),
     };
-    // On a light backing, so that the label reads over grid lines and curves.
+    if label.is_empty() {
+        return Ok(false);
+    }
+    let style = font(rgb);
     let (w, h) = area.estimate_text_size(label, &style)?;
     let (w, h) = (w as i32, h as i32);
-    let x = match pos.h_pos {
-        HPos::Left => offset.0,
-        HPos::Right => offset.0 - w,
-        HPos::Center => offset.0 - w / 2,
+    let pad = k.px(7.0);
+    let px = |x: f64, y: f64| area.map_coordinate(&(x, y));
+    let (left, top) = px(x0, y1);
+    let (right, bottom) = px(x1, y0);
+    // Candidate top-left corners of the label box, in pixels.
+    let candidates: Vec<(i32, i32)> = match guide {
+        Guide::Horizontal { y, .. } => {
+            let (_, line) = px(x0, *y);
+            // Above the line, or below it near the top of the panel.
+            let ty = if line - pad / 2 - h < top {
+                line + pad / 2
+            } else {
+                line - pad / 2 - h
+            };
+            vec![
+                (left + pad, ty),
+                ((left + right - w) / 2, ty),
+                (right - pad - w, ty),
+            ]
+        }
+        Guide::Vertical { x, .. } | Guide::Band { x0: x, .. } => {
+            let (lx, _) = px(x.max(x0), y1);
+            // Either side of the line, in its row or the rows below.
+            (row..row + 4)
+                .flat_map(|r| {
+                    let ty = top + pad + r * k.px(GUIDE_LABEL_PX * 1.3);
+                    [(lx + pad, ty), (lx - pad - w, ty)]
+                })
+                .collect()
+        }
     };
-    let y = match pos.v_pos {
-        VPos::Top => offset.1,
-        VPos::Bottom => offset.1 - h,
-        VPos::Center => offset.1 - h / 2,
+    // Inside the plotting area, and over as few data points as possible.
+    let inside = |&(cx, _): &(i32, i32)| cx >= left && cx + w <= right;
+    let covered = |&(cx, cy): &(i32, i32)| {
+        let m = k.px(4.0);
+        series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
+            .map(|&(x, y)| px(x, y))
+            .filter(|&(sx, sy)| sx >= cx - m && sx <= cx + w + m && sy >= cy - m && sy <= cy + h + m)
+            .count()
     };
+    // Another label over it weighs more than any number of points.
+    let clash = |&(cx, cy): &(i32, i32)| {
+        taken
+            .iter()
+            .filter(|[a, b, c, d]| cx < *c && cx + w > *a && cy < *d && cy + h > *b)
+            .count()
+    };
+    let best = candidates
+        .iter()
+        .filter(|c| inside(c))
+        .min_by_key(|c| (clash(c), covered(c)))
+        .or(candidates.first())
+        .copied()
+        .unwrap_or((left + pad, top + pad));
+    let (x, y) = (best.0.clamp(left, (right - w).max(left)), best.1.clamp(top, (bottom - h).max(top)));
+    // On a light backing, so that the label reads over grid lines and curves.
     let m = k.px(2.0);
+    taken.push([x - m, y - m, x + w + m, y + h + m]);
+    // Drawn relative to the panel's top-left corner (x0, y1).
+    let (dx, dy) = (x - left, y - top);
     let backing = Rectangle::new(
-        [(x - m, y - m), (x + w + m, y + h + m)],
+        [(dx - m, dy - m), (dx + w + m, dy + h + m)],
         WHITE.mix(0.75).filled(),
     );
     area.draw(
-        &(EmptyElement::at(at) + backing + Text::new(label.clone(), offset, style.pos(pos))),
+        &(EmptyElement::at((x0, y1))
+            + backing
+            + Text::new(
+                label.clone(),
+                (dx, dy),
+                style.pos(Pos::new(HPos::Left, VPos::Top)),
+            )),
     )?;
     Ok(true)
 }
 
-/// The legend box at the top of its column, level with the first panel.
+/// The legend strip: each row of entries centred across the figure.
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     fig: &Figure,
     entries: &[(&str, LineStyle)],
-    text_w: u32,
+    layout: &LegendLayout,
     k: &Scale,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let row = k.px(LEGEND_PX * 1.55);
-    let pad = k.px(14.0);
-    let (left, top) = (k.px(4.0), k.px(12.0));
     let sample = k.px(SAMPLE_LINE_PX);
     let gap = k.px(12.0);
-    let heading = i32::from(fig.legend_title.is_some());
-    let height = 2 * pad + row * (entries.len() as i32 + heading);
-    let width = 2 * pad + sample + gap + text_w as i32;
-    area.draw(&Rectangle::new(
-        [(left, top), (left + width, top + height)],
-        k.stroke(RGBColor(160, 160, 160), 1.0),
-    ))?;
+    let (w, _) = area.dim_in_pixel();
     let font = k.text(LEGEND_PX);
-    let mut y = top + pad + row / 2;
-    if let Some(title) = &fig.legend_title {
-        area.draw(&Text::new(
-            title.clone(),
-            (left + pad, y),
-            font.pos(Pos::new(HPos::Left, VPos::Center)),
-        ))?;
-        y += row;
-    }
-    for (label, style) in entries {
-        let (x_a, x_b) = (left + pad, left + pad + sample);
-        let line = k.line(style);
-        if style.width > 0 && style.dashed {
-            let dash = k.px(16.0);
-            area.draw(&PathElement::new([(x_a, y), (x_a + dash, y)], line))?;
-            area.draw(&PathElement::new([(x_b - dash, y), (x_b, y)], line))?;
-        } else if style.width > 0 {
-            area.draw(&PathElement::new([(x_a, y), (x_b, y)], line))?;
+    for (r, (items, row_w)) in layout.rows.iter().zip(&layout.row_widths).enumerate() {
+        let y = k.px(4.0) + row * r as i32 + row / 2;
+        let left = (w as i32 - row_w) / 2;
+        for &(item, x) in items {
+            let x = left + x;
+            match item {
+                LegendItem::Heading => {
+                    let title = fig.legend_title.as_deref().unwrap_or_default();
+                    area.draw(&Text::new(
+                        format!("{title}:"),
+                        (x, y),
+                        font.pos(Pos::new(HPos::Left, VPos::Center)),
+                    ))?;
+                }
+                LegendItem::Entry(i) => {
+                    let (label, style) = entries[i];
+                    let (x_a, x_b) = (x, x + sample);
+                    let line = k.line(&style);
+                    if style.width > 0 && style.dashed {
+                        let dash = k.px(16.0);
+                        area.draw(&PathElement::new([(x_a, y), (x_a + dash, y)], line))?;
+                        area.draw(&PathElement::new([(x_b - dash, y), (x_b, y)], line))?;
+                    } else if style.width > 0 {
+                        area.draw(&PathElement::new([(x_a, y), (x_b, y)], line))?;
+                    }
+                    if let Some(marker) = style.marker {
+                        draw_marker(area, ((x_a + x_b) / 2, y), marker, style.rgb, k)?;
+                    }
+                    area.draw(&Text::new(
+                        label.to_string(),
+                        (x_b + gap, y),
+                        font.pos(Pos::new(HPos::Left, VPos::Center)),
+                    ))?;
+                }
+            }
         }
-        if let Some(marker) = style.marker {
-            draw_marker(area, ((x_a + x_b) / 2, y), marker, style.rgb, k)?;
-        }
-        area.draw(&Text::new(
-            label.to_string(),
-            (x_b + gap, y),
-            font.pos(Pos::new(HPos::Left, VPos::Center)),
-        ))?;
-        y += row;
     }
     Ok(())
 }

@@ -23,7 +23,7 @@ use crate::config::build::{model, steady_maneuver};
 use crate::config::resolved::EquilibriaCfg;
 use crate::config::{Loaded, Resolved};
 use crate::error::AppError;
-use crate::format::{csv_num, significant as sig};
+use crate::format::{significant as sig, terse};
 
 /// The rotor-speed scan of `[equilibria]`.
 #[derive(Clone, Debug, PartialEq)]
@@ -146,10 +146,10 @@ impl SteadyInputs {
     pub fn describe(&self) -> String {
         format!(
             "V = {} m/s, α_s = {}°, θ0 = {}°, Q_ext = {} N·m",
-            csv_num(self.airspeed_m_s),
-            csv_num(self.shaft_angle_deg),
-            csv_num(self.collective_deg),
-            csv_num(self.external_torque_nm)
+            terse(self.airspeed_m_s),
+            terse(self.shaft_angle_deg),
+            terse(self.collective_deg),
+            terse(self.external_torque_nm)
         )
     }
 }

@@ -32,6 +32,7 @@ pub struct TrimSummary {
     pub lift_n: f64,
     pub drag_n: f64,
     /// None when the drag is zero.
+    #[serde(deserialize_with = "crate::sweep::rows::required")]
     pub lift_to_drag: Option<f64>,
     pub induced_velocity_m_s: f64,
     pub c_t: f64,
@@ -39,15 +40,15 @@ pub struct TrimSummary {
     /// Required-torque coefficient −ΣQ/(ρA(ΩR)²R).
     pub c_q: f64,
     pub mu: f64,
-    pub lambda: f64,
+    pub inflow_ratio: f64,
     pub a0_deg: f64,
     pub a1_deg: f64,
     pub b1_deg: f64,
     pub a2_deg: f64,
     pub b2_deg: f64,
     /// Blade 1's flap angle at ψ = 0° (downwind) and 180°.
-    pub flap_0_deg: f64,
-    pub flap_180_deg: f64,
+    pub beta_psi0_deg: f64,
+    pub beta_psi180_deg: f64,
     pub iterations: usize,
     /// Periodicity residual of the trim, rad.
     pub periodicity_residual_rad: f64,
@@ -82,14 +83,14 @@ impl TrimSummary {
             c_h: a.c_h,
             c_q: a.c_q,
             mu: a.mu,
-            lambda: a.lambda,
+            inflow_ratio: a.lambda,
             a0_deg: rad_to_deg(h.a0),
             a1_deg: rad_to_deg(h.a1),
             b1_deg: rad_to_deg(h.b1),
             a2_deg: rad_to_deg(h.a2),
             b2_deg: rad_to_deg(h.b2),
-            flap_0_deg: rad_to_deg(t.flap_at_0_rad),
-            flap_180_deg: rad_to_deg(t.flap_at_180_rad),
+            beta_psi0_deg: rad_to_deg(t.flap_at_0_rad),
+            beta_psi180_deg: rad_to_deg(t.flap_at_180_rad),
             iterations: t.iterations,
             periodicity_residual_rad: t.residual,
             glauert_residual: t.glauert_residual,
@@ -122,14 +123,14 @@ impl TrimSummary {
             ("c_h", self.c_h),
             ("c_q", self.c_q),
             ("mu", self.mu),
-            ("lambda", self.lambda),
+            ("inflow_ratio", self.inflow_ratio),
             ("a0_deg", self.a0_deg),
             ("a1_deg", self.a1_deg),
             ("b1_deg", self.b1_deg),
             ("a2_deg", self.a2_deg),
             ("b2_deg", self.b2_deg),
-            ("flap_0_deg", self.flap_0_deg),
-            ("flap_180_deg", self.flap_180_deg),
+            ("beta_psi0_deg", self.beta_psi0_deg),
+            ("beta_psi180_deg", self.beta_psi180_deg),
             ("periodicity_residual_rad", self.periodicity_residual_rad),
             ("glauert_residual", self.glauert_residual),
             ("iterations", self.iterations as f64),
@@ -179,11 +180,11 @@ impl TrimSummary {
                 ),
             ),
             (
-                "mu, lambda, v_i".into(),
+                "mu, inflow_ratio, v_i".into(),
                 format!(
                     "{}, {}, {} m/s",
                     g(self.mu),
-                    g(self.lambda),
+                    g(self.inflow_ratio),
                     g(self.induced_velocity_m_s)
                 ),
             ),
@@ -202,8 +203,8 @@ impl TrimSummary {
                 "beta at psi = 0°, 180°".into(),
                 format!(
                     "{}°, {}°",
-                    sig(self.flap_0_deg, 5),
-                    sig(self.flap_180_deg, 5)
+                    sig(self.beta_psi0_deg, 5),
+                    sig(self.beta_psi180_deg, 5)
                 ),
             ),
             (

@@ -13,6 +13,7 @@ use super::part::Part;
 use super::write_outputs;
 use crate::cli::{Analysis, MergeArgs};
 use crate::error::AppError;
+use crate::format::csv_num;
 
 /// Whether a file name is that of a part file.
 fn is_part_name(name: &str) -> bool {
@@ -76,7 +77,21 @@ fn difference(a: &Part, b: &Part) -> Option<String> {
                 .collect::<Vec<_>>()
                 .join(" ")
         };
-        return pair("grids", &axes(a), &axes(b));
+        if axes(a) != axes(b) {
+            return pair("grids", &axes(a), &axes(b));
+        }
+        if a.points != b.points {
+            return pair("grid sizes", &a.points, &b.points);
+        }
+        // The same axes as written, different values (an edited part file).
+        let (x, y) = a.axes.iter().zip(&b.axes).find(|(x, y)| x != y)?;
+        let values = |v: &[f64]| v.iter().map(|&n| csv_num(n)).collect::<Vec<_>>().join(",");
+        return Some(format!(
+            "values of the grid axis {} ({} vs {})",
+            x.key,
+            values(&x.values),
+            values(&y.values)
+        ));
     }
     if a.shard.n != b.shard.n {
         return pair("shard counts", &a.shard.n, &b.shard.n);

@@ -30,7 +30,7 @@ use rayon::prelude::*;
 use toml_edit::DocumentMut;
 
 use crate::cli::{Analysis, SweepArgs};
-use crate::config::{self, Loaded, Purpose};
+use crate::config::{self, schema, Loaded, Purpose};
 use crate::error::AppError;
 use crate::files;
 
@@ -141,9 +141,34 @@ pub fn write_outputs(
     ])
 }
 
+/// The most worker threads `--jobs` accepts: far above any machine this
+/// runs on, low enough that a typo cannot exhaust memory.
+pub const MAX_JOBS: u16 = 256;
+
+/// Threads for `points` points: `--jobs` (default: the CPUs), never more
+/// than the points (an idle thread only costs memory), at least one.
+fn worker_threads(jobs: Option<u16>, points: usize) -> usize {
+    let wanted = jobs.map_or_else(
+        || std::thread::available_parallelism().map_or(1, usize::from),
+        usize::from,
+    );
+    wanted.min(usize::from(MAX_JOBS)).min(points).max(1)
+}
+
 /// Run `autorotor sweep`.
 pub fn run(args: &SweepArgs) -> Result<(), AppError> {
     let grid = Grid::new(args.axes.clone())?;
+    for axis in &args.axes {
+        if let Some(why) = schema::unseen_by_steady(&axis.key) {
+            return Err(AppError::Usage(format!(
+                "`{}` cannot be swept by a steady analysis: {why}, so every point would give \
+                 the same row. Sweep a key the analysis reads (a constant \
+                 `maneuver.shaft_angle_deg`, `maneuver.airspeed_m_s`, a rotor key, …), or run \
+                 `autorotor simulate` for each value",
+                axis.key
+            )));
+        }
+    }
     let (doc, config_text) = base(&args.config)?;
     let ctx = Context {
         analysis: args.analysis,
@@ -156,7 +181,7 @@ pub fn run(args: &SweepArgs) -> Result<(), AppError> {
         .filter(|&i| args.shard.map_or(true, |s| s.contains(i)))
         .collect();
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.map_or(0, usize::from))
+        .num_threads(worker_threads(args.jobs, indices.len()))
         .build()
         .map_err(|e| AppError::Usage(format!("--jobs: cannot start the worker threads: {e}")))?;
 
@@ -215,4 +240,18 @@ pub fn run(args: &SweepArgs) -> Result<(), AppError> {
         );
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn worker_threads_never_exceed_the_points() {
+        assert_eq!(worker_threads(Some(200), 2), 2);
+        assert_eq!(worker_threads(Some(3), 10), 3);
+        assert_eq!(worker_threads(Some(1), 0), 1);
+        assert!(worker_threads(None, 1000) >= 1);
+        assert!(worker_threads(None, 1) == 1);
+    }
 }

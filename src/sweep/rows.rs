@@ -25,9 +25,11 @@ pub struct EquilibriaCells {
     /// Equilibria found in the range.
     pub count: usize,
     pub stable: usize,
+    #[serde(deserialize_with = "required")]
     pub hump_speed_rpm: Option<f64>,
     /// "settles", "stops", "overspeeds" or "unknown".
     pub release_outcome: String,
+    #[serde(deserialize_with = "required")]
     pub release_settles_rpm: Option<f64>,
 }
 
@@ -37,9 +39,23 @@ pub struct Row {
     pub index: usize,
     pub converged: bool,
     /// The trim (trim analysis), or the fastest stable equilibrium's trim.
+    #[serde(deserialize_with = "required")]
     pub trim: Option<TrimSummary>,
+    #[serde(deserialize_with = "required")]
     pub equilibria: Option<EquilibriaCells>,
+    #[serde(deserialize_with = "required")]
     pub error: Option<String>,
+}
+
+/// A field that must be present in a part file even when it is `null`:
+/// serde would read a deleted `Option` field as `None`, and a merge would
+/// then write an edited part's row as a failed point.
+pub(crate) fn required<'de, D, T>(d: D) -> Result<T, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    T::deserialize(d)
 }
 
 impl Row {
@@ -147,7 +163,7 @@ const TRIM_COLUMNS: [&str; 21] = [
     "c_h",
     "c_q",
     "mu",
-    "lambda",
+    "inflow_ratio",
     "lift_n",
     "drag_n",
     "lift_to_drag",
@@ -157,8 +173,8 @@ const TRIM_COLUMNS: [&str; 21] = [
     "b1_deg",
     "a2_deg",
     "b2_deg",
-    "flap_0_deg",
-    "flap_180_deg",
+    "beta_psi0_deg",
+    "beta_psi180_deg",
     "iterations",
 ];
 
@@ -210,7 +226,7 @@ fn trim_cells(t: Option<&TrimSummary>) -> Vec<Cell> {
         num(|t| t.c_h),
         num(|t| t.c_q),
         num(|t| t.mu),
-        num(|t| t.lambda),
+        num(|t| t.inflow_ratio),
         num(|t| t.lift_n),
         num(|t| t.drag_n),
         Cell::Num(t.and_then(|t| t.lift_to_drag)),
@@ -220,8 +236,8 @@ fn trim_cells(t: Option<&TrimSummary>) -> Vec<Cell> {
         num(|t| t.b1_deg),
         num(|t| t.a2_deg),
         num(|t| t.b2_deg),
-        num(|t| t.flap_0_deg),
-        num(|t| t.flap_180_deg),
+        num(|t| t.beta_psi0_deg),
+        num(|t| t.beta_psi180_deg),
         Cell::Int(t.map(|t| t.iterations)),
     ]
 }
@@ -276,9 +292,20 @@ pub fn analysis_name(a: Analysis) -> &'static str {
     }
 }
 
+/// The column of a grid key: a constant manoeuvre input takes the name it
+/// has in history.csv (`maneuver.shaft_angle_deg` → `shaft_angle_deg`), any
+/// other key its path with `_` for `.` (`rotor.radius_m` → `rotor_radius_m`),
+/// so no column name has a dot.
+pub fn grid_column(key: &str) -> String {
+    match key.strip_prefix("maneuver.") {
+        Some(input) if !input.contains('.') => input.to_string(),
+        _ => key.replace('.', "_"),
+    }
+}
+
 /// `sweep.csv` and `sweep.json` of `rows` (in grid order).
 pub fn tables(info: &SweepInfo, rows: &[Row]) -> (String, String) {
-    let mut columns: Vec<String> = info.grid.axes.iter().map(|a| a.key.clone()).collect();
+    let mut columns: Vec<String> = info.grid.axes.iter().map(|a| grid_column(&a.key)).collect();
     columns.push("converged".into());
     columns.extend(TRIM_COLUMNS.iter().map(|c| c.to_string()));
     let equilibria = info.analysis == Analysis::Equilibria;

@@ -28,7 +28,7 @@
 use crate::airfoil::{shipped, AirfoilError, ParametricAirfoil, Section, Surface};
 use crate::rotor::{FlapStops, Rotation, Rotor};
 use crate::units::{
-    deg_to_rad, G0_M_S2, KG_M2_PER_SLUG_FT2, M_PER_FT, M_PER_IN, NM_PER_FT_LBF, N_PER_LBF,
+    deg_to_rad, ft_to_m, in_to_m, G0_M_S2, KG_M2_PER_SLUG_FT2, NM_PER_FT_LBF, N_PER_LBF,
 };
 
 /// A named rotor of the paper.
@@ -108,10 +108,10 @@ pub fn all() -> Vec<Preset> {
     let model_3ft = {
         let mut r = rotor(
             3,
-            18.12 * M_PER_IN,
-            1.96 * M_PER_IN,
-            3.31 * M_PER_IN,
-            1.00 * M_PER_IN,
+            in_to_m(18.12),
+            in_to_m(1.96),
+            in_to_m(3.31),
+            in_to_m(1.00),
             0.222 * NM_PER_FT_LBF,
             0.00588 * KG_M2_PER_SLUG_FT2,
             None,
@@ -162,10 +162,10 @@ pub fn all() -> Vec<Preset> {
         source: "Niemi & Gowda 2011, Table 4; docs/theory.md §11",
         rotor: rotor(
             4,
-            3.0 * M_PER_FT,
-            5.36 * M_PER_IN,
-            6.0 * M_PER_IN,
-            2.0 * M_PER_IN,
+            ft_to_m(3.0),
+            in_to_m(5.36),
+            in_to_m(6.0),
+            in_to_m(2.0),
             2.18 * NM_PER_FT_LBF,
             0.118 * KG_M2_PER_SLUG_FT2,
             Some(0.63 * KG_M2_PER_SLUG_FT2),
@@ -195,10 +195,10 @@ pub fn all() -> Vec<Preset> {
         source: "Niemi & Gowda 2011, Table 5; docs/theory.md §11",
         rotor: rotor(
             3,
-            15.0 * M_PER_FT,
-            9.0 * M_PER_IN,
-            1.0 * M_PER_FT,
-            0.3 * M_PER_FT,
+            ft_to_m(15.0),
+            in_to_m(9.0),
+            ft_to_m(1.0),
+            ft_to_m(0.3),
             294.0 * NM_PER_FT_LBF,
             90.0 * KG_M2_PER_SLUG_FT2,
             Some(300.0 * KG_M2_PER_SLUG_FT2),
@@ -229,16 +229,16 @@ pub fn all() -> Vec<Preset> {
 /// reports as keyed into a public input deck (RotaryWingSimGyro,
 /// `testCases/PCA/PCA2.dat`), not checked against the reports' scans.
 fn pca2() -> Preset {
-    let radius_m = 22.5 * M_PER_FT;
-    let hinge_offset_m = 0.2813 * M_PER_FT;
+    let radius_m = ft_to_m(22.5);
+    let hinge_offset_m = ft_to_m(0.2813);
     let blade_weight_n = 79.0 * N_PER_LBF;
     // Blade c.g. at 0.423 R from the shaft.
     let weight_moment_nm = blade_weight_n * (0.423 * radius_m - hinge_offset_m);
     let mut r = rotor(
         4,
         radius_m,
-        1.725 * M_PER_FT,
-        3.5 * M_PER_FT,
+        ft_to_m(1.725),
+        ft_to_m(3.5),
         hinge_offset_m,
         weight_moment_nm,
         334.0 * KG_M2_PER_SLUG_FT2,

@@ -21,6 +21,25 @@ pub const NM_PER_FT_LBF: f64 = 1.355_817_948_331_4;
 /// Newtons per pound-force.
 pub const N_PER_LBF: f64 = 4.448_221_615_260_5;
 
+/// Feet to metres. The foot is exactly 0.3048 m, so a length of a few
+/// decimals in feet is a short decimal in metres; the binary product can
+/// miss it by one unit in the last place (0.3 ft → 0.09144000000000001 m),
+/// which rounding to 15 significant digits removes (it changes nothing
+/// else: the exact product has at most 15 of them for ≤ 11-digit inputs).
+pub fn ft_to_m(ft: f64) -> f64 {
+    decimal_15(ft * M_PER_FT)
+}
+
+/// Inches to metres (exactly 0.0254 m), as [`ft_to_m`].
+pub fn in_to_m(inches: f64) -> f64 {
+    decimal_15(inches * M_PER_IN)
+}
+
+/// `v` rounded to 15 significant decimal digits.
+fn decimal_15(v: f64) -> f64 {
+    format!("{v:.14e}").parse().unwrap_or(v)
+}
+
 /// Degrees to radians.
 #[inline]
 pub fn deg_to_rad(deg: f64) -> f64 {

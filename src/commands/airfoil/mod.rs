@@ -287,11 +287,9 @@ pub fn pretty_re(re: f64) -> String {
     }
 }
 
-/// Degrees compactly (at most 2 decimals, no trailing zeros), e.g. `-180`, `12.5`.
+/// Degrees with the precision they have (`-180`, `12.5`, `1e-300`; float noise cut).
 pub fn fmt_deg(deg: f64) -> String {
-    let deg = if deg.abs() < 5e-3 { 0.0 } else { deg };
-    let s = format!("{deg:.2}");
-    s.trim_end_matches('0').trim_end_matches('.').to_string()
+    crate::format::terse(deg)
 }
 
 /// Write `text` to FILE (its folder created), whole; returns the path.
@@ -418,7 +416,9 @@ mod tests {
         assert_eq!(pretty_re(1.5e10), "Re = 1.5 × 10¹⁰");
         assert_eq!(fmt_deg(-180.0), "-180");
         assert_eq!(fmt_deg(12.5), "12.5");
-        assert_eq!(fmt_deg(-0.001), "0");
+        assert_eq!(fmt_deg(-0.001), "-0.001");
+        assert_eq!(fmt_deg(1e-300), "1e-300");
+        assert_eq!(fmt_deg(90.00000000000001), "90");
     }
 
     #[test]

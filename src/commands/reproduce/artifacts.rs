@@ -15,7 +15,9 @@ pub struct Plot {
     pub figure: Figure,
     /// The x column's name (with its unit).
     pub x_column: &'static str,
-    /// One name per series, panels in order, series in order within a panel.
+    /// One name per series, panels in order, series in order within a panel;
+    /// an empty name leaves that series out of the CSV (a marker that only
+    /// draws what another column says, such as "none up to 24°").
     pub columns: Vec<String>,
 }
 
@@ -29,18 +31,23 @@ impl Plot {
     /// (ascending), one column per series; a series without a point at that
     /// x (or with a gap there) has an empty cell.
     pub fn csv(&self) -> String {
-        let series: Vec<&Vec<(f64, f64)>> = self
+        let all: Vec<&Vec<(f64, f64)>> = self
             .figure
             .panels
             .iter()
             .flat_map(|p| p.series.iter().map(|s| &s.points))
             .collect();
         assert_eq!(
-            series.len(),
+            all.len(),
             self.columns.len(),
             "{}: a column per series",
             self.stem
         );
+        let (series, columns): (Vec<&Vec<(f64, f64)>>, Vec<&String>) = all
+            .into_iter()
+            .zip(&self.columns)
+            .filter(|(_, c)| !c.is_empty())
+            .unzip();
         let mut xs: Vec<f64> = series
             .iter()
             .flat_map(|s| s.iter().filter(|p| p.1.is_finite()).map(|p| p.0))
@@ -48,7 +55,7 @@ impl Plot {
         xs.sort_by(f64::total_cmp);
         xs.dedup();
         let mut out = std::iter::once(self.x_column.to_string())
-            .chain(self.columns.iter().cloned())
+            .chain(columns.into_iter().cloned())
             .collect::<Vec<_>>()
             .join(",");
         out.push('\n');

@@ -114,6 +114,21 @@ pub fn table3(maps: &Maps) -> Plot {
             points,
         ));
     }
+    // Our "none up to 24°" results drawn where the paper's is, beside it (the
+    // CSV says it by an empty cell of the column above).
+    for (k, level) in DragLevel::ALL.into_iter().enumerate() {
+        let beside = if k == 0 { -0.09 } else { 0.09 };
+        let none: Vec<(f64, f64)> = COLLECTIVES_DEG
+            .iter()
+            .filter(|&&c| maps.get(c, level).minimum_deg().is_none())
+            .map(|&c| (c + beside, none_at))
+            .collect();
+        s.push(series(
+            format!("ours, {}: none ≤ {}°", level.short_label(), csv_num(none_at)),
+            LineStyle::points(level_style(level).rgb, Marker::Triangle),
+            none,
+        ));
+    }
     let guides = vec![Guide::Horizontal {
         y: none_at,
         label: format!("end of the search ({}°)", csv_num(none_at)),
@@ -124,7 +139,12 @@ pub fn table3(maps: &Maps) -> Plot {
         stem: "table3",
         figure: Figure {
             title: "Table 3: minimum shaft angle for autorotation, 3 ft model, V = 60 ft/s".into(),
-            x: Axis::fit("collective θ0 [deg]", [-0.2, 3.2], false),
+            // Integer ticks: the collectives of Table 3 are whole degrees.
+            x: Axis {
+                label: "collective θ0 [deg]".into(),
+                range: (-0.4, 3.4),
+                ticks: crate::plot::Ticks::with_step(-0.4, 3.4, 1.0, 1),
+            },
             panels: vec![panel(y, s, guides)],
             legend_title: None,
             size_px: Some((1400, 620)),
@@ -135,6 +155,8 @@ pub fn table3(maps: &Maps) -> Plot {
             "paper_none_up_to_deg".into(),
             "min_shaft_angle_deg_shipped".into(),
             "min_shaft_angle_deg_cd016".into(),
+            String::new(),
+            String::new(),
         ],
     }
 }
@@ -161,12 +183,12 @@ pub fn fig09(maps: &Maps) -> Plot {
             stable,
         ));
         s.push(series(
-            format!("{}: hump speed", level.label()),
+            format!("{}: unstable branch (hump speed)", level.label()),
             level_style(level).dashed(),
             m.hump_branch(),
         ));
-        columns.push(format!("autorotation_rpm_{}", level.key()));
-        columns.push(format!("hump_rpm_{}", level.key()));
+        columns.push(format!("rotor_speed_rpm_{}", level.key()));
+        columns.push(format!("hump_speed_rpm_{}", level.key()));
         if let Some(a) = m.minimum_deg() {
             guides.push(match level {
                 DragLevel::Paper => Guide::Band {
@@ -188,6 +210,15 @@ pub fn fig09(maps: &Maps) -> Plot {
         x: paper_min,
         label: format!("paper: none for α_s ≤ {}°", csv_num(paper_min)),
         style: guide_line(PAPER_RGB),
+    });
+    // Why a branch ends before 24°: its rotor speed leaves the scan.
+    guides.push(Guide::Horizontal {
+        y: maps.scan_max_rpm,
+        label: format!(
+            "top of the rotor-speed scan ({} rpm): branches above it are not found",
+            csv_num(maps.scan_max_rpm)
+        ),
+        style: guide_line((120, 120, 120)),
     });
     Plot {
         stem: "fig09",
@@ -287,15 +318,28 @@ fn degrees(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
     points.iter().map(|&(t, b)| (t, rad_to_deg(b))).collect()
 }
 
-/// Fig. 11: the 6 ft rotor decelerating.
-pub fn fig11(run: &Run) -> Plot {
+/// Fig. 11: the 6 ft rotor decelerating, towards the stable autorotation of
+/// its conditions (Fig. 12's, the same rotor and inputs) when one is known.
+pub fn fig11(run: &Run, stable: Option<&Equilibrium>) -> Plot {
     let s = vec![series(ours(run), LineStyle::cycle(0), omega_points(run))];
+    let guides = stable
+        .map(|e| {
+            vec![Guide::Horizontal {
+                y: e.omega_rad_s,
+                label: format!(
+                    "stable autorotation {:.2} rad/s (the rotor decelerates towards it)",
+                    e.omega_rad_s
+                ),
+                style: guide_line(LineStyle::cycle(2).rgb),
+            }]
+        })
+        .unwrap_or_default();
     Plot {
         stem: "fig11",
         figure: Figure {
             title: "Fig. 11: 6 ft rotor decelerating, θ0 = 3°, α_s = 17.5°, V = 32 ft/s".into(),
             x: time_axis(run),
-            panels: vec![fitted("rotor speed Ω [rad/s]", s, Vec::new(), false)],
+            panels: vec![fitted("rotor speed Ω [rad/s]", s, guides, false)],
             legend_title: None,
             size_px: Some((1400, 620)),
         },
@@ -326,7 +370,9 @@ pub fn fig12(a: &Acceleration) -> Plot {
     Plot {
         stem: "fig12",
         figure: Figure {
-            title: "Fig. 12: 6 ft rotor accelerating from 5 % above its hump speed".into(),
+            title: "Fig. 12: 6 ft rotor accelerating from 5 % above its hump speed, θ0 = 3°, \
+                    α_s = 17.5°, V = 32 ft/s"
+                .into(),
             x: time_axis(&a.run),
             panels: vec![fitted("rotor speed Ω [rad/s]", s, guides, false)],
             legend_title: None,
@@ -337,6 +383,9 @@ pub fn fig12(a: &Acceleration) -> Plot {
     }
 }
 
+/// Most points of a series drawn with markers (about 1400 px wide: 30 px apart).
+const MAX_MARKED_POINTS: usize = 40;
+
 fn pushover_min(p: &Pushover) -> f64 {
     if p.example.path.ends_with("fig13.toml") {
         PAPER_FIG13_MIN_RPM
@@ -345,17 +394,43 @@ fn pushover_min(p: &Pushover) -> f64 {
     }
 }
 
+/// "30 ft rotor, α_s 4° → 0° → 4° in 2 s, V = 36.48 m/s, θ0 = 6°": the
+/// conditions of the run (ours, not the paper's).
+fn pushover_conditions(p: &Pushover) -> String {
+    let d = &p.dip;
+    format!(
+        "30 ft rotor, α_s {}° → {}° → {}° in {} s, V = {} m/s, θ0 = {}°",
+        csv_num(d.base_deg),
+        csv_num(d.base_deg - d.depth_deg),
+        csv_num(d.base_deg),
+        csv_num(d.down_s + d.hold_s + d.up_s),
+        csv_num(d.airspeed_m_s),
+        csv_num(d.collective_deg),
+    )
+}
+
 /// Figs 13 and 14: α_s, rpm and blade 1's flapping at ψ = 180° and 0° against time.
-pub fn pushover(stem: &'static str, title: &str, p: &Pushover) -> Plot {
+pub fn pushover(stem: &'static str, figure: &str, p: &Pushover, settled: &Equilibrium) -> Plot {
+    let title = format!("{figure}: {}", pushover_conditions(p));
     let run = p.base();
     let style = LineStyle::cycle(0);
-    let label = ours(run);
+    // Our initial state in the legend (the paper's is in the summary table).
+    let label = format!(
+        "{}: at t = 0 {:.1} rpm, μ = {:.3}, C_T = {:.5}",
+        ours(run),
+        rad_s_to_rpm(run.initial_rad_s()),
+        settled.trim.averages.mu,
+        settled.trim.averages.c_t
+    );
+    // One point per revolution: marked while the marks stay apart (a long
+    // run is a line).
     let flap = |points: &[(f64, f64)]| {
-        vec![series(
-            label.clone(),
-            style.with_marker(Marker::Circle),
-            degrees(points),
-        )]
+        let style = if points.len() <= MAX_MARKED_POINTS {
+            style.with_marker(Marker::Circle)
+        } else {
+            style
+        };
+        vec![series(label.clone(), style, degrees(points))]
     };
     let paper = vec![
         paper_line(
@@ -370,7 +445,7 @@ pub fn pushover(stem: &'static str, title: &str, p: &Pushover) -> Plot {
     Plot {
         stem,
         figure: Figure {
-            title: title.into(),
+            title,
             x: time_axis(run),
             panels: vec![
                 fitted(
@@ -440,9 +515,20 @@ pub fn sensitivity(stem: &'static str, title: &str, p: &Pushover) -> Plot {
         .into_iter()
         .filter(|v| v.airfoil == Airfoil::Section12)
         .collect();
+    // Panel (a): the schedule alone (the same for every section), in black.
     let alpha = schedules
         .iter()
-        .map(|&v| series(v.label(), variant_style(v), shaft_angle_points(p.run(v))))
+        .map(|&v| {
+            let style = LineStyle {
+                rgb: PAPER_RGB,
+                ..variant_style(v)
+            };
+            series(
+                format!("{} (α_s, every section)", v.schedule_label()),
+                style,
+                shaft_angle_points(p.run(v)),
+            )
+        })
         .collect();
     let rpm = Variant::ALL
         .iter()

@@ -174,7 +174,7 @@ pub fn section(c: &Comparison, plot: &Plot) -> (Vec<Block>, String) {
             "run",
             "role",
             "airspeed_m_s",
-            "alpha_deg",
+            "shaft_angle_deg",
             "density_kg_m3",
             "collective_deg",
             "mu_measured",

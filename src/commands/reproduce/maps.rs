@@ -78,6 +78,14 @@ impl DragLevel {
         }
     }
 
+    /// Short legend text.
+    pub fn short_label(self) -> &'static str {
+        match self {
+            DragLevel::Shipped => "shipped polar",
+            DragLevel::Paper => "c_d,min 0.016",
+        }
+    }
+
     /// Legend text.
     pub fn label(self) -> &'static str {
         match self {
@@ -172,6 +180,8 @@ pub struct Maps {
     pub max_mu: f64,
     /// The paper's release speed (about 800 rpm), rad/s.
     pub release_rad_s: f64,
+    /// The top of the rotor-speed scan, rpm: no equilibrium above it is found.
+    pub scan_max_rpm: f64,
 }
 
 impl Maps {
@@ -272,5 +282,6 @@ pub fn run(settings: &Settings) -> Result<Maps, AppError> {
         drag,
         max_mu: base.options.max_autorotation_advance_ratio,
         release_rad_s: base.scan.release_rad_s(),
+        scan_max_rpm: base.scan.max_rpm,
     })
 }

@@ -191,17 +191,24 @@ impl Variant {
     ];
 
     pub fn label(self) -> String {
-        let schedule = match self.schedule {
+        format!("{}, {}", self.schedule_label(), self.airfoil.label())
+    }
+
+    /// The shaft-angle schedule's name.
+    pub fn schedule_label(self) -> &'static str {
+        match self.schedule {
             ShaftSchedule::CosineDip => "cosine dip",
             ShaftSchedule::LinearRamp => "linear ramp",
-        };
-        format!("{schedule}, {}", self.airfoil.label())
+        }
     }
 }
 
 /// The dip of a pushover example, deg and s.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Dip {
+    /// The example's airspeed and collective at t = 0 (constant in both), for titles.
+    pub airspeed_m_s: f64,
+    pub collective_deg: f64,
     pub base_deg: f64,
     pub depth_deg: f64,
     pub start_s: f64,
@@ -214,6 +221,8 @@ impl Dip {
     /// The dip of an example's `maneuver.shaft_angle_deg`.
     fn of(example: &Example) -> Result<Dip, AppError> {
         let (_, loaded) = Input::example(example).run_setup()?;
+        let airspeed_m_s = loaded.resolved.maneuver.airspeed_m_s.initial();
+        let collective_deg = loaded.resolved.maneuver.collective_deg.initial();
         match loaded.resolved.maneuver.shaft_angle_deg {
             Schedule::Dip {
                 base,
@@ -223,6 +232,8 @@ impl Dip {
                 hold_s,
                 up_s,
             } => Ok(Dip {
+                airspeed_m_s,
+                collective_deg,
                 base_deg: base,
                 depth_deg: depth,
                 start_s,

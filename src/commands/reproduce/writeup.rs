@@ -153,7 +153,7 @@ fn table3(settings: &Settings, m: &Maps, plot: &Plot) -> (Vec<Block>, String) {
             "mu",
             "rotor_speed_rpm",
             "c_t",
-            "hump_rpm_at_max_angle",
+            "hump_speed_rpm_at_max_angle",
             "exists_min_grid_angle_deg",
         ] {
             header.push(format!("{q}_{}", level.key()));
@@ -598,18 +598,10 @@ pub fn build(settings: &Settings, r: &super::Results) -> Outputs {
         figures::table3(m),
         figures::fig09(m),
         figures::fig10(m),
-        figures::fig11(&t.fig11),
+        figures::fig11(&t.fig11, t.fig12.stable.as_ref()),
         figures::fig12(&t.fig12),
-        figures::pushover(
-            "fig13",
-            "Fig. 13: 30 ft rotor, α_s 4° → 0° → 4° in 2 s (μ0 = 0.2, C_T0 = 0.005)",
-            &t.fig13,
-        ),
-        figures::pushover(
-            "fig14",
-            "Fig. 14: 30 ft rotor pitched through negative α_s and back",
-            &t.fig14,
-        ),
+        figures::pushover("fig13", "Fig. 13", &t.fig13, t.settled(Airfoil::Section12)),
+        figures::pushover("fig14", "Fig. 14", &t.fig14, t.settled(Airfoil::Section12)),
         figures::sensitivity(
             "fig13_sensitivity",
             "Fig. 13 sensitivity: schedule and section",

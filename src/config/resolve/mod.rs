@@ -32,7 +32,7 @@ use super::resolved::{ParametricCfg, Resolved, RotorCfg, StopsCfg};
 use super::schema::{self, describe};
 use super::Purpose;
 use crate::error::ConfigError;
-use crate::format::{csv_num, user_units};
+use crate::format::user_units;
 use crate::source::ConfigSource;
 
 /// Highest tip speed |Ω|·R accepted at the start and tolerated during a run, m/s.
@@ -93,16 +93,7 @@ pub fn parametric_cfg(p: &ParametricAirfoil) -> ParametricCfg {
 
 /// A number with its unit, for messages.
 fn with_unit(v: f64, unit: &str) -> String {
-    let s = if !v.is_finite() {
-        format!("{v}")
-    } else {
-        let exact = csv_num(v);
-        if exact.len() <= 12 {
-            exact
-        } else {
-            crate::format::significant(v, 7)
-        }
-    };
+    let s = crate::format::terse(v);
     match unit {
         "" => s,
         "deg" => format!("{s}°"),
@@ -205,15 +196,38 @@ impl Resolver<'_> {
         }
     }
 
+    /// A cross-key error names the key the user wrote: `path` if the file
+    /// sets it, else the first of `related` that it sets (so `cd0 = 0` is
+    /// blamed on cd0, not on the preset's cd1_per_rad).
     fn invalid(&self, path: &str, related: &[&str], what: String, label: String) -> ConfigError {
-        ConfigError::at(self.src, self.locate(path, related), path, what, label)
-            .with_help(describe(path))
+        let named = if self.src.value_span(path).is_some() {
+            path
+        } else {
+            related
+                .iter()
+                .copied()
+                .find(|p| self.src.value_span(p).is_some())
+                .unwrap_or(path)
+        };
+        let mut err = ConfigError::at(self.src, self.locate(path, related), named, what, label)
+            .with_help(describe(named));
+        if named != path {
+            err = err.add_help(format!("together with {}", describe(path)));
+        }
+        err
     }
 
     /// `path = value` is outside `range` (which includes the unit).
     fn out_of_range(&self, path: &str, related: &[&str], v: f64, range: &str) -> ConfigError {
+        // A value the file does not set is named: the message may be
+        // located at (and named after) a related key the user did write.
+        let named = if self.src.has(path) {
+            String::new()
+        } else {
+            format!("{path} = ")
+        };
         let what = format!(
-            "{}{} is out of range: must be {range}",
+            "{named}{}{} is out of range: must be {range}",
             with_unit(v, unit_of(path)),
             self.origin(path)
         );
