@@ -1068,7 +1068,11 @@ fn sweeps_are_deterministic_and_shards_merge_byte_for_byte() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), 1 + 6);
     assert!(lines[0].starts_with("shaft_angle_deg,airspeed_m_s,converged,"));
-    assert!(!lines[0].contains('.'), "no dots in column names: {}", lines[0]);
+    assert!(
+        !lines[0].contains('.'),
+        "no dots in column names: {}",
+        lines[0]
+    );
     assert!(lines[0].ends_with(",error"));
     assert!(lines[0].contains("lift_to_drag") && lines[0].contains("beta_psi180_deg"));
     assert_steady_header(lines[0]);

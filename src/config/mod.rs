@@ -172,10 +172,12 @@ fn expected_table(path: &str) -> Option<String> {
         [section] if *section != "preset" && !section.contains('[') => Some(format!(
             "a table (a `[{section}]` section or `{section} = {{ key = value, … }}`)"
         )),
-        ["maneuver", input] if schema::info(path).is_some() && !input.contains('[') => {
-            Some("a number or a schedule table ({ t_s = […], values = […] } or { dip = { … } })".into())
+        ["maneuver", input] if schema::info(path).is_some() && !input.contains('[') => Some(
+            "a number or a schedule table ({ t_s = […], values = […] } or { dip = { … } })".into(),
+        ),
+        ["maneuver", _, "dip"] => {
+            Some("a table { base, depth, start_s, down_s, hold_s, up_s }".into())
         }
-        ["maneuver", _, "dip"] => Some("a table { base, depth, start_s, down_s, hold_s, up_s }".into()),
         ["airfoil", files] if files.starts_with("files[") => {
             Some("a table { path = \"…\", re = … }".into())
         }

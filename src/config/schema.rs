@@ -237,7 +237,9 @@ pub fn unseen_by_steady(path: &str) -> Option<&'static str> {
         "numerics.settle_revs" => return Some("it only settles a time simulation before t = 0"),
         _ => {}
     }
-    let schedule = SCHEDULES.iter().find(|s| path.starts_with(&format!("{s}.")))?;
+    let schedule = SCHEDULES
+        .iter()
+        .find(|s| path.starts_with(&format!("{s}.")))?;
     let sub = &path[schedule.len() + 1..];
     match sub {
         "dip.base" => None,

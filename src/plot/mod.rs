@@ -765,7 +765,9 @@ fn draw_guide_label<DB: DrawingBackend>(
             .flat_map(|s| s.points.iter())
             .filter(|(x, y)| x.is_finite() && y.is_finite())
             .map(|&(x, y)| px(x, y))
-            .filter(|&(sx, sy)| sx >= cx - m && sx <= cx + w + m && sy >= cy - m && sy <= cy + h + m)
+            .filter(|&(sx, sy)| {
+                sx >= cx - m && sx <= cx + w + m && sy >= cy - m && sy <= cy + h + m
+            })
             .count()
     };
     // Another label over it weighs more than any number of points.
@@ -782,7 +784,10 @@ fn draw_guide_label<DB: DrawingBackend>(
         .or(candidates.first())
         .copied()
         .unwrap_or((left + pad, top + pad));
-    let (x, y) = (best.0.clamp(left, (right - w).max(left)), best.1.clamp(top, (bottom - h).max(top)));
+    let (x, y) = (
+        best.0.clamp(left, (right - w).max(left)),
+        best.1.clamp(top, (bottom - h).max(top)),
+    );
     // On a light backing, so that the label reads over grid lines and curves.
     let m = k.px(2.0);
     taken.push([x - m, y - m, x + w + m, y + h + m]);

@@ -124,7 +124,11 @@ pub fn table3(maps: &Maps) -> Plot {
             .map(|&c| (c + beside, none_at))
             .collect();
         s.push(series(
-            format!("ours, {}: none ≤ {}°", level.short_label(), csv_num(none_at)),
+            format!(
+                "ours, {}: none ≤ {}°",
+                level.short_label(),
+                csv_num(none_at)
+            ),
             LineStyle::points(level_style(level).rgb, Marker::Triangle),
             none,
         ));
