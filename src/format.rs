@@ -14,6 +14,16 @@ pub fn csv_num(v: f64) -> String {
     shortest(v)
 }
 
+/// A number derived by subtraction (a difference from a reference) to 12
+/// significant digits, which is all the operands carry of it: `7.375 − 6.8`
+/// is kept as `0.575`, not `0.5750000000000002`.
+pub fn derived(v: f64) -> f64 {
+    if !v.is_finite() {
+        return v;
+    }
+    format!("{v:.11e}").parse().unwrap_or(v)
+}
+
 /// A text CSV cell: line breaks become "; ", and a cell with a comma or a
 /// quote is quoted (RFC 4180).
 pub fn csv_text(s: &str) -> String {
@@ -179,6 +189,13 @@ pub fn user_units(si: f64, to_user: impl Fn(f64) -> f64, to_si: impl Fn(f64) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn derived_numbers_lose_the_noise_of_the_subtraction() {
+        assert_eq!(csv_num(derived(7.375 - 6.8)), "0.575");
+        assert_eq!(csv_num(derived(-0.011526904907038116)), "-0.011526904907");
+        assert!(derived(f64::NAN).is_nan());
+    }
 
     #[test]
     fn terse_keeps_short_numbers_and_cuts_float_noise() {

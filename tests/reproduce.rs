@@ -254,10 +254,10 @@ fn val_paper_fig14_minimum() {
 }
 
 // Fig. 14b, "little sign of recovery": less than half of the dip regained by
-// the end of the run (the 6 s the paper plots). A known miss: our rotor
-// regains more than half of it in the 5.5 s after the pitch-back.
+// the end of the run (examples/fig14.toml: 10 s). A known miss: our rotor
+// regains 0.52 of it by then.
 #[test]
-#[ignore = "known miss: the 30 ft rotor regains 0.6-0.7 of its Fig. 14 dip by 6 s (paper: little recovery, < 0.5)"]
+#[ignore = "known miss: the 30 ft rotor regains 0.52 of its Fig. 14 dip by the end of the 10 s run (paper: little sign of recovery; goal < 0.5)"]
 fn val_paper_fig14_little_recovery() {
     let fraction = ours("fig14_recovery");
     assert!(fraction < 0.5, "regained {fraction} of the dip");
