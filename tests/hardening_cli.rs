@@ -55,41 +55,36 @@ max_rotor_speed_rpm = 430.0
 points = 5
 "#;
 
+/// `sweep CONFIG --values maneuver.airspeed_m_s=36,37 --analysis trim` with
+/// `extra` arguments, into `out`.
+fn sweep_two_points(config: &str, out: &Path, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "sweep",
+        config,
+        "--values",
+        "maneuver.airspeed_m_s=36,37",
+        "--analysis",
+        "trim",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    autorotor(&args)
+}
+
 /// Item 7: `--jobs 65535` was accepted (233 MB of threads for 2 points).
 #[test]
 fn sweep_jobs_are_bounded() {
     let tmp = TempDir::new().unwrap();
     let config = write(tmp.path(), "s.toml", STEADY);
     let out = tmp.path().join("out");
-    let o = autorotor(&[
-        "sweep",
-        &config,
-        "--values",
-        "maneuver.airspeed_m_s=36,37",
-        "--analysis",
-        "trim",
-        "--jobs",
-        "65535",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = sweep_two_points(&config, &out, &["--jobs", "65535"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("--jobs"), "{}", stderr(&o));
     assert!(!out.exists(), "nothing is written on bad input");
     // The most it takes runs (on two points, two threads).
-    let o = autorotor(&[
-        "sweep",
-        &config,
-        "--values",
-        "maneuver.airspeed_m_s=36,37",
-        "--analysis",
-        "trim",
-        "--jobs",
-        "256",
-        "--quiet",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = sweep_two_points(&config, &out, &["--jobs", "256"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
 }
 
@@ -190,19 +185,7 @@ fn merge_says_what_differs_and_refuses_edited_rows() {
     );
     let parts = tmp.path().join("parts");
     for shard in ["1/2", "2/2"] {
-        let o = autorotor(&[
-            "sweep",
-            &config,
-            "--values",
-            "maneuver.airspeed_m_s=36,37",
-            "--analysis",
-            "trim",
-            "--shard",
-            shard,
-            "--quiet",
-            "--out",
-            parts.to_str().unwrap(),
-        ]);
+        let o = sweep_two_points(&config, &parts, &["--shard", shard]);
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     }
     let p2 = parts.join("sweep-part-2-of-2.json");

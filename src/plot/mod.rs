@@ -449,10 +449,22 @@ fn draw<DB: DrawingBackend>(
     let (w, _) = root.dim_in_pixel();
     let title_h = k.upx(TITLE_AREA_PX);
     let (top, body) = root.split_vertically(title_h);
+    // A title wider than the figure is set smaller until it fits.
+    let mut title_px = TITLE_PX;
+    let room = w.saturating_sub(k.upx(40.0));
+    while title_px > TICK_PX {
+        let (tw, _) = root
+            .estimate_text_size(&fig.title, &k.text(title_px))
+            .map_err(e)?;
+        if tw + tw / 20 <= room {
+            break;
+        }
+        title_px -= 1.0;
+    }
     top.draw(&Text::new(
         fig.title.clone(),
         ((w / 2) as i32, (title_h / 2) as i32 + k.px(6.0)),
-        k.text(TITLE_PX).pos(Pos::new(HPos::Center, VPos::Center)),
+        k.text(title_px).pos(Pos::new(HPos::Center, VPos::Center)),
     ))
     .map_err(e)?;
 
@@ -537,7 +549,14 @@ fn draw<DB: DrawingBackend>(
         // Labels at the top of the panel (vertical lines, bands) stack downwards.
         let mut row = 0;
         let mut taken = Vec::new();
-        for g in &panel.guides {
+        // Horizontal lines' labels first: they have three places to go, a
+        // vertical line's label then finds a row clear of them.
+        let horizontal_first = panel
+            .guides
+            .iter()
+            .filter(|g| matches!(g, Guide::Horizontal { .. }))
+            .chain(panel.guides.iter().filter(|g| !matches!(g, Guide::Horizontal { .. })));
+        for g in horizontal_first {
             let at_top = !matches!(g, Guide::Horizontal { .. });
             let drawn = draw_guide_label(
                 chart.plotting_area(),

@@ -9,7 +9,7 @@ use super::maps::{
     DragLevel, Maps, COLLECTIVES_DEG, MAX_SHAFT_ANGLE_DEG, PAPER_MIN_ANGLE_DEG, PAPER_MU,
 };
 use super::transients::{Airfoil, Pushover, Run, Transients};
-use crate::format::{derived, csv_num, csv_text};
+use crate::format::{csv_num, csv_text, derived};
 
 /// Table 3: each minimum shaft angle within this of the paper's, deg.
 pub const TABLE3_TOLERANCE_DEG: f64 = 2.5;

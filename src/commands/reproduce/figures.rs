@@ -219,7 +219,7 @@ pub fn fig09(maps: &Maps) -> Plot {
     guides.push(Guide::Horizontal {
         y: maps.scan_max_rpm,
         label: format!(
-            "top of the rotor-speed scan ({} rpm): branches above it are not found",
+            "top of the rotor-speed scan ({} rpm): no branch above it",
             csv_num(maps.scan_max_rpm)
         ),
         style: guide_line((120, 120, 120)),
