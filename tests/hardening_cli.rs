@@ -328,3 +328,26 @@ fn column_names_are_plain_and_shared() {
     }
     assert!(json["trim"].get("lambda").is_none());
 }
+
+/// Item 12: a swept 1e300 was written into the point's configuration, and
+/// its error snippet, as 301 digits.
+#[test]
+fn huge_grid_values_are_shown_as_written() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "s.toml", STEADY);
+    let out = tmp.path().join("out");
+    let o = autorotor(&[
+        "sweep",
+        &config,
+        "--values",
+        "maneuver.airspeed_m_s=1e300",
+        "--analysis",
+        "trim",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(err.contains("airspeed_m_s = 1e300"), "{err}");
+    assert!(!err.contains("0000000000"), "{err}");
+}

@@ -555,7 +555,12 @@ fn draw<DB: DrawingBackend>(
             .guides
             .iter()
             .filter(|g| matches!(g, Guide::Horizontal { .. }))
-            .chain(panel.guides.iter().filter(|g| !matches!(g, Guide::Horizontal { .. })));
+            .chain(
+                panel
+                    .guides
+                    .iter()
+                    .filter(|g| !matches!(g, Guide::Horizontal { .. })),
+            );
         for g in horizontal_first {
             let at_top = !matches!(g, Guide::Horizontal { .. });
             let drawn = draw_guide_label(

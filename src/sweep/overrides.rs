@@ -66,7 +66,11 @@ fn toml_number(v: f64, integer: bool) -> Value {
     if integer && v.fract() == 0.0 && v.abs() < 9.007e15 {
         Value::from(v as i64)
     } else {
-        Value::from(v)
+        // The shortest text that reads back to `v` (`1e300`, not 301 digits:
+        // the value is shown in messages and written to sweep.config.toml).
+        crate::format::toml_float(v)
+            .parse::<Value>()
+            .unwrap_or_else(|_| Value::from(v))
     }
 }
 
