@@ -4,12 +4,14 @@
 //! the smallest shaft angle at which a rotor released at the release speed
 //! autorotates).
 
+use autorotor_core::equilibria::JUMP_TOLERANCE;
 use autorotor_core::map::{minimum_shaft_angle_map, Criterion as MapCriterion, MapOptions};
 use autorotor_core::units::{deg_to_rad, rad_to_deg};
 use serde::Serialize;
 
 use super::{inputs_line, open_out, unsolved, wrote, Header, ScanJson};
 use crate::cli::{Criterion, HumpArgs, Interval, TorqueCurveArgs};
+use crate::config::resolve::SHAFT_ANGLE_LIMIT_DEG;
 use crate::config::{self, Purpose, Resolved};
 use crate::error::AppError;
 use crate::files;
@@ -46,18 +48,34 @@ fn equilibria_json(
 }
 
 /// "  scan: 40 rotor speeds from 38 to 760 rpm (40 trimmed)".
+/// Failed scan trims are listed with their speeds and the first error, and
+/// the refinement tolerances are stated (docs/theory.md §8.4).
 fn scan_line(setup: &SteadySetup, a: &CurveAnalysis) -> String {
+    let failed = a.failed_points();
+    let trimmed = if failed.is_empty() {
+        format!("{} trimmed", a.converged_points())
+    } else {
+        let speeds: Vec<String> = failed.iter().map(|(rpm, _)| sig(*rpm, 6)).collect();
+        format!(
+            "{} of {} trimmed; no periodic trim at {} rpm: {}",
+            a.converged_points(),
+            a.curve.len(),
+            speeds.join(", "),
+            failed[0].1
+        )
+    };
     format!(
-        "  scan: {} ({} trimmed)\n",
+        "  scan: {} ({trimmed})\n  refined: roots to {:e} and jumps of ⟨Q⟩ to {:e} relative in rotor speed\n",
         setup.scan.describe(),
-        a.converged_points()
+        setup.options.omega_tolerance,
+        JUMP_TOLERANCE
     )
 }
 
 fn release_line(setup: &SteadySetup, a: &CurveAnalysis) -> (ReleaseJson, String) {
     let omega = setup.scan.release_rad_s();
     let r = ReleaseJson::new(setup.scan.release_rpm, &a.release(omega));
-    let line = format!("  {}\n", r.describe(a.speeds_up_at(omega)));
+    let line = format!("  {}\n", r.describe());
     (r, line)
 }
 
@@ -238,9 +256,12 @@ fn min_shaft_angle(
     range: Interval,
     criterion: Criterion,
 ) -> Result<(String, String), AppError> {
-    if !(range.lo > -90.0 && range.hi < 90.0) {
+    // The same limit as maneuver.shaft_angle_deg (docs/theory.md §3.5).
+    let limit = SHAFT_ANGLE_LIMIT_DEG;
+    if !(range.lo >= -limit && range.hi <= limit) {
         return Err(AppError::Usage(format!(
-            "--range {}:{}: the shaft-angle range must lie within −90° to 90° (exclusive)",
+            "--range {}:{}: the shaft-angle range must lie within −{limit}° to {limit}° \
+             (the limit of maneuver.shaft_angle_deg)",
             csv_num(range.lo),
             csv_num(range.hi)
         )));

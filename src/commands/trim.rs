@@ -12,6 +12,9 @@ use serde::Serialize;
 
 use super::{inputs_line, open_out, unsolved, wrote, Header};
 use crate::cli::{Interval, SolveFor, TrimArgs};
+use crate::config::resolve::{
+    limits, with_unit, ADVANCE_RATIO_LIMIT, AIRSPEED_LIMIT_M_S, SHAFT_ANGLE_LIMIT_DEG,
+};
 use crate::config::{self, Purpose};
 use crate::error::AppError;
 use crate::files;
@@ -67,12 +70,35 @@ impl SolveFor {
     }
 
     /// Check a range (user units) against the configuration's valid values.
-    fn check_range(self, r: Interval) -> Result<(), AppError> {
+    /// The limits are those of the configuration keys (docs/config.md); an
+    /// airspeed range also keeps the advance ratio at the target rotor speed
+    /// within the limit of docs/theory.md §3.5.
+    fn check_range(self, r: Interval, target_rpm: f64, radius_m: f64) -> Result<(), AppError> {
         let (ok, valid) = match self {
-            SolveFor::Airspeed => (r.lo >= 0.0 && r.hi <= 1000.0, "within 0 to 1000 m/s"),
-            _ => (
+            SolveFor::Airspeed => {
+                let mu_limit_m_s = ADVANCE_RATIO_LIMIT * rpm_to_rad_s(target_rpm) * radius_m;
+                let hi = AIRSPEED_LIMIT_M_S.min(mu_limit_m_s);
+                (
+                    r.lo >= 0.0 && r.hi <= hi,
+                    format!(
+                        "within 0 to {} (≤ {AIRSPEED_LIMIT_M_S} m/s, and advance ratio \
+                         V/(Ω·R) ≤ {ADVANCE_RATIO_LIMIT} at --target-rpm {} for R = {})",
+                        with_unit(hi, "m/s"),
+                        csv_num(target_rpm),
+                        with_unit(radius_m, "m")
+                    ),
+                )
+            }
+            SolveFor::ShaftAngle => (
+                r.lo >= -SHAFT_ANGLE_LIMIT_DEG && r.hi <= SHAFT_ANGLE_LIMIT_DEG,
+                format!(
+                    "within −{SHAFT_ANGLE_LIMIT_DEG}° to {SHAFT_ANGLE_LIMIT_DEG}° \
+                     (the limit of maneuver.shaft_angle_deg)"
+                ),
+            ),
+            SolveFor::Collective => (
                 r.lo > -90.0 && r.hi < 90.0,
-                "within −90° to 90° (exclusive)",
+                "within −90° to 90° (exclusive)".to_string(),
             ),
         };
         if ok {
@@ -144,7 +170,23 @@ fn equilibrium_json(e: &Equilibrium, setup: &SteadySetup) -> Result<EquilibriumJ
 
 const NUMERICS_HELP: &str = "a smaller numerics.step_deg, or other inputs, may help (exit code 1)";
 
+/// A rotor speed given on the command line (`--rpm`, `--target-rpm`) must
+/// keep the tip speed within the limit the configuration enforces (exit 2).
+fn check_rotor_speed(flag: &str, rpm: f64, setup: &SteadySetup) -> Result<(), AppError> {
+    let radius_m = setup.model.rotor.radius_m;
+    if limits::rotor_speed_ok(rpm, radius_m) {
+        Ok(())
+    } else {
+        Err(AppError::Usage(format!(
+            "{flag} {}: out of range: must be > 0 rpm with {}",
+            with_unit(rpm, "rpm"),
+            limits::tip_speed_range(radius_m)
+        )))
+    }
+}
+
 fn fixed(setup: &SteadySetup, rpm: f64) -> Result<Found, AppError> {
+    check_rotor_speed("--rpm", rpm, setup)?;
     let mut trimmer = Trimmer::new(&setup.model, &setup.maneuver, setup.options.trim);
     let t = trimmer.trim(rpm_to_rad_s(rpm), None).map_err(|e| {
         unsolved(
@@ -187,7 +229,10 @@ fn free(setup: &SteadySetup) -> Result<Found, AppError> {
     )
     .map_err(|e| {
         unsolved(
-            format!("no free autorotation trim: {e}"),
+            format!(
+                "no free autorotation trim: {}",
+                steady::equilibrium_error_text(&e)
+            ),
             "widen the rotor-speed range (equilibria.min_rotor_speed_rpm, \
              equilibria.max_rotor_speed_rpm) or add equilibria.points; `autorotor torque-curve` \
              shows the net torque over the range (exit code 1)",
@@ -259,7 +304,8 @@ fn inverse(
     range: Interval,
     inputs: &mut SteadyInputs,
 ) -> Result<Found, AppError> {
-    input.check_range(range)?;
+    check_rotor_speed("--target-rpm", target_rpm, setup)?;
+    input.check_range(range, target_rpm, setup.model.rotor.radius_m)?;
     let found = solve_in_range(setup, input, rpm_to_rad_s(target_rpm), range).map_err(|e| {
         unsolved(
             format!(

@@ -8,8 +8,8 @@
 //! direction of ⟨Q⟩ there to the next stable equilibrium.
 
 use autorotor_core::equilibria::{
-    hump_speed, release_outcome, Equilibrium, ReleaseOutcome, Stability, TorqueAnalysis,
-    TorquePoint,
+    hump_speed, release_outcome, release_outcome_at, Equilibrium, ReleaseOutcome, Stability,
+    TorqueAnalysis, TorquePoint,
 };
 use autorotor_core::trim::TrimError;
 use autorotor_core::units::rpm_to_rad_s;
@@ -25,6 +25,9 @@ pub struct CurveAnalysis {
     pub curve: Vec<TorquePoint>,
     /// Sorted by rotor speed; an error when refining a sign change failed.
     pub equilibria: Result<Vec<Equilibrium>, TrimError>,
+    /// The release speed, rad/s, and ⟨Q⟩ there (N·m, from a trim at that
+    /// speed itself; an error when it did not trim).
+    pub release_torque: (f64, Result<f64, TrimError>),
 }
 
 /// Columns of `torque_curve.csv`.
@@ -53,11 +56,28 @@ impl CurveAnalysis {
         let mut analysis = TorqueAnalysis::new(&setup.model, &setup.maneuver, setup.options);
         let curve = analysis.torque_curve(&omegas);
         let equilibria = analysis.equilibria(&curve);
+        let release_rad_s = setup.scan.release_rad_s();
+        let release_torque = (
+            release_rad_s,
+            analysis
+                .trim(release_rad_s)
+                .map(|t| t.averages.net_torque_nm),
+        );
         CurveAnalysis {
             speeds_rpm,
             curve,
             equilibria,
+            release_torque,
         }
+    }
+
+    /// The scan speeds (rpm) whose trim failed, with the error.
+    pub fn failed_points(&self) -> Vec<(f64, String)> {
+        self.speeds_rpm
+            .iter()
+            .zip(&self.curve)
+            .filter_map(|(rpm, p)| p.trim.as_ref().err().map(|e| (*rpm, e.to_string())))
+            .collect()
     }
 
     /// Scan points whose trim converged.
@@ -79,26 +99,17 @@ impl CurveAnalysis {
         })
     }
 
-    /// What a rotor released at `omega_rad_s` does.
+    /// What a rotor released at `omega_rad_s` does: the direction from the
+    /// sign of ⟨Q⟩ trimmed at the release speed itself (between scan points
+    /// the curve is interpolated only for another speed).
     pub fn release(&self, omega_rad_s: f64) -> ReleaseOutcome {
-        match &self.equilibria {
-            Ok(e) => release_outcome(&self.curve, e, omega_rad_s),
-            Err(_) => ReleaseOutcome::Unknown,
+        let Ok(e) = &self.equilibria else {
+            return ReleaseOutcome::Unknown;
+        };
+        match &self.release_torque {
+            (w, q) if *w == omega_rad_s => release_outcome_at(e, omega_rad_s, q.clone().ok()),
+            _ => release_outcome(&self.curve, e, omega_rad_s),
         }
-    }
-
-    /// The sign of ⟨Q⟩ at the scan point nearest `omega_rad_s`: whether a
-    /// rotor released there speeds up (for messages).
-    pub fn speeds_up_at(&self, omega_rad_s: f64) -> Option<bool> {
-        self.curve
-            .iter()
-            .filter_map(|p| p.net_torque_nm().map(|q| (p.omega_rad_s, q)))
-            .min_by(|a, b| {
-                (a.0 - omega_rad_s)
-                    .abs()
-                    .total_cmp(&(b.0 - omega_rad_s).abs())
-            })
-            .map(|(_, q)| q > 0.0)
     }
 
     /// `torque_curve.csv`: one row per scan speed; a failed trim has
@@ -172,6 +183,7 @@ mod tests {
                 }),
             }],
             equilibria: Ok(vec![]),
+            release_torque: (1.0, Ok(0.0)),
         };
         let csv = a.csv(&model);
         let row = csv.lines().nth(1).unwrap();

@@ -165,3 +165,38 @@ pub fn heading(command: &str, res: &Resolved) -> String {
         sig(res.rotor.radius_m, 4)
     )
 }
+
+/// An equilibrium search's error for the user: rotor speeds in rpm (the unit
+/// of `[equilibria]`), numbers to the precision they have, and, where no
+/// stable autorotation was found, the hint to widen the range.
+pub fn equilibrium_error_text(e: &autorotor_core::equilibria::EquilibriumError) -> String {
+    use autorotor_core::equilibria::EquilibriumError;
+    use autorotor_core::units::rad_s_to_rpm;
+    match e {
+        EquilibriumError::NoStableEquilibrium {
+            omega_lo_rad_s,
+            omega_hi_rad_s,
+            torque_lo_nm,
+            torque_hi_nm,
+            detail,
+        } => {
+            let torque = |q: f64| {
+                if q.is_finite() {
+                    format!("{} N·m", sig(q, 4))
+                } else {
+                    "no periodic trim".to_string()
+                }
+            };
+            format!(
+                "no stable autorotation between {} and {} rpm: net torque {} at the low end and \
+                 {} at the high end{detail}; widen [equilibria] (equilibria.min_rotor_speed_rpm, \
+                 equilibria.max_rotor_speed_rpm) or add equilibria.points",
+                sig(rad_s_to_rpm(*omega_lo_rad_s), 6),
+                sig(rad_s_to_rpm(*omega_hi_rad_s), 6),
+                torque(*torque_lo_nm),
+                torque(*torque_hi_nm),
+            )
+        }
+        other => other.to_string(),
+    }
+}

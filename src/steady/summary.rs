@@ -340,17 +340,21 @@ impl ReleaseJson {
     }
 
     /// "released at 725.76 rpm the rotor slows down to the stable autorotation at 523.4 rpm".
-    pub fn describe(&self, speeds_up: Option<bool>) -> String {
+    /// The direction follows from the release speed and the equilibrium it
+    /// reaches.
+    pub fn describe(&self) -> String {
         let at = format!(
             "released at {} rpm the rotor",
             sig(self.release_rotor_speed_rpm, 6)
         );
         match (self.outcome, self.settles_at_rpm) {
             ("settles", Some(w)) => {
-                let how = match speeds_up {
-                    Some(true) => "speeds up to",
-                    Some(false) => "slows down to",
-                    None => "settles at",
+                let how = if w > self.release_rotor_speed_rpm {
+                    "speeds up to"
+                } else if w < self.release_rotor_speed_rpm {
+                    "slows down to"
+                } else {
+                    "stays at"
                 };
                 format!("{at} {how} the stable autorotation at {} rpm", sig(w, 6))
             }

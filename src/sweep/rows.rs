@@ -93,7 +93,7 @@ pub fn compute(analysis: Analysis, index: usize, loaded: &Loaded) -> Result<Row,
                 setup.options,
             );
             let s = found
-                .map_err(|e| e.to_string())
+                .map_err(|e| crate::steady::equilibrium_error_text(&e))
                 .and_then(|e| summary(&e, &setup));
             Row::from_summary(index, s)
         }

@@ -130,7 +130,7 @@ impl Default for EquilibriumOptions {
     fn default() -> Self {
         EquilibriumOptions {
             trim: TrimOptions::default(),
-            omega_tolerance: 1e-11,
+            omega_tolerance: ROOT_TOLERANCE,
             slope_step: 1e-4,
             max_autorotation_advance_ratio: 0.9,
         }
@@ -139,6 +139,8 @@ impl Default for EquilibriumOptions {
 
 /// Net torque curve and equilibria of one operating condition.
 pub struct TorqueAnalysis<'a> {
+    model: &'a RotorModel,
+    maneuver: &'a Maneuver,
     trimmer: Trimmer<'a>,
     options: EquilibriumOptions,
     /// Converged trims so far, for warm starts.
@@ -157,6 +159,8 @@ pub struct TorqueAnalysis<'a> {
 impl<'a> TorqueAnalysis<'a> {
     pub fn new(model: &'a RotorModel, maneuver: &'a Maneuver, options: EquilibriumOptions) -> Self {
         TorqueAnalysis {
+            model,
+            maneuver,
             trimmer: Trimmer::new(model, maneuver, options.trim),
             options,
             cache: Vec::new(),
@@ -275,12 +279,72 @@ impl<'a> TorqueAnalysis<'a> {
         for pair in sorted.windows(2) {
             let ((w0, q0), (w1, q1)) = (pair[0], pair[1]);
             if q0 == 0.0 || q0.signum() != q1.signum() {
-                if let Ok(Some(e)) = self.refine(w0, w1) {
-                    found.push(e);
+                match self.refine(w0, w1) {
+                    Ok(Some(e)) if matches!(e.crossing, Crossing::Jump { .. }) => {
+                        // Where warm-started trims switch branch depends on
+                        // which trims came before; locate the jump on
+                        // cold-started trims instead (independent of the scan).
+                        found.push(self.locate_jump(w0, w1).unwrap_or(e));
+                    }
+                    Ok(Some(e)) => found.push(e),
+                    _ => {}
                 }
             }
         }
         Ok(found)
+    }
+
+    /// A cold-started periodic trim at Ω, from a fresh trimmer: a function of
+    /// Ω alone (no warm start, no reused Jacobian), so the flapping branch it
+    /// lands on does not depend on the trims made before.
+    fn cold_trim(&self, omega_rad_s: f64) -> Result<PeriodicTrim, TrimError> {
+        Trimmer::new(self.model, self.maneuver, self.options.trim).trim(omega_rad_s, None)
+    }
+
+    /// Locate a jump of ⟨Q⟩ across zero in [lo, hi] by bisection on the sign
+    /// of ⟨Q⟩ of cold-started trims, down to [`JUMP_TOLERANCE`] (relative in
+    /// Ω; docs/theory.md §8.4). `None` when the cold trims at the ends do not
+    /// bracket a sign change, or one fails.
+    pub fn locate_jump(&mut self, lo: f64, hi: f64) -> Option<Equilibrium> {
+        let (mut lo, mut hi) = (lo, hi);
+        let mut t_lo = self.cold_trim(lo).ok()?;
+        let mut t_hi = self.cold_trim(hi).ok()?;
+        let sign = |t: &PeriodicTrim| t.averages.net_torque_nm > 0.0;
+        let rising = !sign(&t_lo);
+        if sign(&t_lo) == sign(&t_hi) {
+            return None;
+        }
+        while hi - lo > JUMP_TOLERANCE * hi {
+            let mid = 0.5 * (lo + hi);
+            let t = self.cold_trim(mid).ok()?;
+            if sign(&t) == sign(&t_lo) {
+                lo = mid;
+                t_lo = t;
+            } else {
+                hi = mid;
+                t_hi = t;
+            }
+        }
+        let (q_lo, q_hi) = (t_lo.averages.net_torque_nm, t_hi.averages.net_torque_nm);
+        // Cold trims that do not change branch across the sign change found
+        // a root after all: Brent's refinement stands.
+        if flapping_change_rad(&t_lo, &t_hi) <= BRANCH_CHANGE_RAD {
+            return None;
+        }
+        let crossing = Crossing::Jump {
+            jump_nm: q_hi - q_lo,
+        };
+        Some(Equilibrium {
+            omega_rad_s: 0.5 * (lo + hi),
+            stability: if rising {
+                Stability::Unstable
+            } else {
+                Stability::Stable
+            },
+            crossing,
+            // The trim on the low-speed side of the jump.
+            trim: t_lo,
+        })
     }
 
     /// Refine a sign change of ⟨Q⟩ in [lo, hi] and classify it; `None` when
@@ -375,6 +439,14 @@ fn flapping_change_rad(a: &PeriodicTrim, b: &PeriodicTrim) -> f64 {
 /// change of Ω is a change of flapping branch.
 const BRANCH_CHANGE_RAD: f64 = 1e-4;
 
+/// Tolerance, relative in Ω, to which a jump of ⟨Q⟩ across zero is located
+/// (bisection on cold-started trims, docs/theory.md §8.4).
+pub const JUMP_TOLERANCE: f64 = 1e-6;
+
+/// Tolerance, relative in Ω, of a root refined by Brent's method (the
+/// default [`EquilibriumOptions::omega_tolerance`]).
+pub const ROOT_TOLERANCE: f64 = 1e-11;
+
 /// The hump speed: the lowest unstable equilibrium.
 pub fn hump_speed(equilibria: &[Equilibrium]) -> Option<&Equilibrium> {
     equilibria
@@ -398,7 +470,19 @@ pub fn release_outcome(
         .filter_map(|p| p.net_torque_nm().map(|q| (p.omega_rad_s, q)))
         .collect();
     pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let Some(q0) = interpolate(&pts, omega0_rad_s) else {
+    release_outcome_at(equilibria, omega0_rad_s, interpolate(&pts, omega0_rad_s))
+}
+
+/// What a rotor released at `omega0_rad_s` with net torque `q0_nm` there
+/// (`None`: unknown, e.g. no periodic trim) does: with ⟨Q⟩ > 0 it speeds up
+/// to the next stable equilibrium above, otherwise it slows to the next one
+/// below (or stops).
+pub fn release_outcome_at(
+    equilibria: &[Equilibrium],
+    omega0_rad_s: f64,
+    q0_nm: Option<f64>,
+) -> ReleaseOutcome {
+    let Some(q0) = q0_nm.filter(|q| q.is_finite()) else {
         return ReleaseOutcome::Unknown;
     };
     let stable = equilibria

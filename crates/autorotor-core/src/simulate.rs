@@ -179,11 +179,23 @@ pub enum SimulationError {
     },
     #[error("initial conditions: {0}")]
     Initial(String),
-    #[error("the rotor ran away: at t = {t_s} s the tip speed |Ω|R reached {tip_speed_m_s:.0} m/s, beyond the limit of {limit_m_s} m/s")]
+    #[error("the rotor ran away: at t = {t_s:.6} s the tip speed |Ω|R = {tip_speed_m_s:.1} m/s was above the limit of {limit_m_s} m/s")]
     Runaway {
         t_s: f64,
         tip_speed_m_s: f64,
         limit_m_s: f64,
+    },
+    /// The run left the domain of the model (docs/theory.md §3.5): a blade
+    /// reached |β| = 90°, folded against the hub (the flap equation knows no
+    /// hub; beyond 90° the blade element's geometry is meaningless).
+    #[error("the run left the model's domain at t = {t_s:.6} s: blade {blade} folded, flap angle {flap_deg:.2}° (|β| reached 90°); rotor speed {rotor_speed_rad_s:.4} rad/s ({rotor_speed_rpm:.2} rpm), azimuth {azimuth_deg:.1}°", rotor_speed_rpm = rotor_speed_rad_s * 30.0 / PI)]
+    BladeFolded {
+        t_s: f64,
+        /// 1-based blade number.
+        blade: usize,
+        flap_deg: f64,
+        rotor_speed_rad_s: f64,
+        azimuth_deg: f64,
     },
     #[error(
         "the run needed more than {max_steps} steps (stopped at t = {t_s} s of {duration_s} s)"
@@ -362,6 +374,7 @@ pub fn simulate(
             rk.step(&sys, k as f64 * h, h, &mut x);
             update_quasi_static(&sys, 0.0, &mut x, &mut window)?;
             check_finite(&x, 0.0, b, last_omega)?;
+            check_domain(&x, 0.0, b)?;
         }
         x[idx::PSI] = wrap_two_pi(x[idx::PSI]);
         sys.hold_rotor_speed = false;
@@ -431,6 +444,18 @@ pub fn simulate(
         }
         check_finite(&x, t_new, b, prev[idx::OMEGA])?;
         step += 1;
+        if let Err(e) = check_domain(&x, t_new, b) {
+            // The state that left the domain is the last record.
+            if recording {
+                recorder.record(&Record {
+                    t_s: t_new,
+                    state: &x,
+                    inputs: sys.inputs(t_new),
+                    evaluation: &sys.evaluate(t_new, &x),
+                });
+            }
+            return Err(e);
+        }
         let tip_speed_m_s = x[idx::OMEGA].abs() * model.rotor.radius_m;
         if tip_speed_m_s > spec.max_tip_speed_m_s {
             return Err(SimulationError::Runaway {
@@ -497,6 +522,25 @@ fn check_finite(
             t_s,
             what: state_name(blades, i),
             last_omega_rad_s,
+        });
+    }
+    Ok(())
+}
+
+/// Largest flap angle the model describes, rad: at |β| = 90° the blade lies
+/// along the shaft (folded against the hub), docs/theory.md §3.5.
+pub const MAX_FLAP_RAD: f64 = 0.5 * PI;
+
+/// Stop a run whose blade reached |β| ≥ 90° ([`SimulationError::BladeFolded`]).
+fn check_domain(x: &[f64], t_s: f64, blades: usize) -> Result<(), SimulationError> {
+    let flaps = &x[idx::BETA0..idx::BETA0 + blades];
+    if let Some(n) = flaps.iter().position(|b| b.abs() >= MAX_FLAP_RAD) {
+        return Err(SimulationError::BladeFolded {
+            t_s,
+            blade: n + 1,
+            flap_deg: flaps[n].to_degrees(),
+            rotor_speed_rad_s: x[idx::OMEGA],
+            azimuth_deg: wrap_two_pi(x[idx::PSI]).to_degrees(),
         });
     }
     Ok(())

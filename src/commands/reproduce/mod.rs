@@ -179,7 +179,7 @@ pub fn compute(
         timings,
         "Figs 11–14 and sensitivity: time simulations",
         quiet,
-        || transients::run(settings),
+        transients::run,
     )?;
     let flight = timed(
         timings,

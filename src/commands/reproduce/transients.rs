@@ -18,10 +18,10 @@ use autorotor_core::simulate::{simulate, AzimuthCrossing, Record, Recorder, Summ
 use autorotor_core::units::{rad_s_to_rpm, rpm_to_rad_s};
 use rayon::prelude::*;
 
-use super::inputs::{map_options, toml_num, Example, Input, FIG11, FIG12, FIG13, FIG14};
-use super::Settings;
+use super::inputs::{toml_num, Example, Input, FIG11, FIG12, FIG13, FIG14};
 use crate::commands::unsolved;
 use crate::error::AppError;
+use crate::steady::curve::CurveAnalysis;
 
 /// Record every n-th step for the plots (10° of azimuth at the examples' 1°
 /// step); the rotor-speed extremes come from every step.
@@ -340,25 +340,35 @@ impl Transients {
 }
 
 /// Fig. 12: hump speed of `examples/fig12.toml`, then the run from 5 % above.
-fn acceleration(settings: &Settings) -> Result<Acceleration, AppError> {
+///
+/// The hump speed comes from the same analysis as `autorotor hump
+/// examples/fig12.toml` ([`CurveAnalysis`]: its `[equilibria]` scan, roots
+/// and jumps refined independently of the scan, docs/theory.md §8.4), so the
+/// two give the same value.
+fn acceleration() -> Result<Acceleration, AppError> {
     let setup = Input::example(&FIG12).steady_setup()?;
-    let options = map_options(&setup, settings.scan_points);
-    let alpha = setup.maneuver.shaft_angle_rad.initial();
     let fail = |what: String| {
         unsolved(
             format!("{}: {what}", FIG12.path),
             "`autorotor torque-curve examples/fig12.toml --out DIR` shows the scan (exit code 1)",
         )
     };
-    let column = shaft_angle_map(&setup.model, &setup.maneuver, &[alpha], &options)
-        .map_err(|e| fail(e.to_string()))?
-        .remove(0);
-    let max_mu = options.equilibrium.max_autorotation_advance_ratio;
-    let hump = column
+    let analysis = CurveAnalysis::run(&setup);
+    if let Err(e) = &analysis.equilibria {
+        return Err(fail(e.to_string()));
+    }
+    let max_mu = setup.options.max_autorotation_advance_ratio;
+    let hump = analysis
         .hump()
         .cloned()
         .ok_or_else(|| fail("no hump speed in the [equilibria] range".into()))?;
-    let stable = column.autorotation(max_mu).cloned();
+    let stable = analysis
+        .equilibria
+        .iter()
+        .flatten()
+        .filter(|e| e.is_autorotation(max_mu))
+        .max_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s))
+        .cloned();
     let start = FIG12_START_ABOVE_HUMP * hump.omega_rad_s;
     let run =
         run_input(Input::example(&FIG12).with("initial.rotor_speed_rad_s", &toml_num(start)))?;
@@ -391,7 +401,7 @@ fn settled(airfoil: Airfoil) -> Result<Equilibrium, AppError> {
 
 /// Every run, in parallel (the steady autorotations first: the shipped
 /// section's pushovers start there); the results are collected in a fixed order.
-pub fn run(settings: &Settings) -> Result<Transients, AppError> {
+pub fn run() -> Result<Transients, AppError> {
     let mut pushovers = [FIG13, FIG14]
         .iter()
         .map(|e| {
@@ -417,12 +427,7 @@ pub fn run(settings: &Settings) -> Result<Transients, AppError> {
         .flat_map(|k| Variant::ALL.map(|v| (k, v)))
         .collect();
     let ((fig11, fig12), runs) = rayon::join(
-        || {
-            rayon::join(
-                || run_input(Input::example(&FIG11)),
-                || acceleration(settings),
-            )
-        },
+        || rayon::join(|| run_input(Input::example(&FIG11)), || acceleration()),
         || {
             variants
                 .par_iter()

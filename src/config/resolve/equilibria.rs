@@ -10,9 +10,9 @@ use autorotor_core::units::{rad_s_to_rpm, rpm_to_rad_s};
 
 use crate::config::resolved::{EquilibriaCfg, InitialCfg, RotorCfg, RotorSpeedCfg};
 use crate::config::Purpose;
-use crate::format::{csv_num, user_units};
+use crate::format::user_units;
 
-use super::{with_unit, Res, Resolver, TIP_SPEED_LIMIT_M_S};
+use super::{limits, with_unit, Res, Resolver};
 
 /// Default number of scan points.
 const DEFAULT_POINTS: usize = 40;
@@ -36,13 +36,8 @@ impl Resolver<'_> {
             return Ok(None);
         }
         let speed_keys = ["initial.rotor_speed_rpm", "initial.rotor_speed_rad_s"];
-        let limit_rpm = rad_s_to_rpm(TIP_SPEED_LIMIT_M_S / rotor.radius_m);
-        let tip_range = format!(
-            "tip speed ≤ {} m/s, i.e. ≤ {} rpm for R = {}",
-            TIP_SPEED_LIMIT_M_S,
-            csv_num((limit_rpm * 1000.0).floor() / 1000.0),
-            with_unit(rotor.radius_m, "m")
-        );
+        let limit_rpm = limits::max_rotor_speed_rpm(rotor.radius_m);
+        let tip_range = limits::tip_speed_range(rotor.radius_m);
 
         let min = e.min_rotor_speed_rpm.unwrap_or(0.1 * initial_rpm);
         self.check_rel(
@@ -63,7 +58,7 @@ impl Resolver<'_> {
                 speed_keys[1],
             ],
             max,
-            max > min && rpm_to_rad_s(max) * rotor.radius_m <= TIP_SPEED_LIMIT_M_S,
+            max > min && limits::rotor_speed_ok(max, rotor.radius_m),
             &format!(
                 "> equilibria.min_rotor_speed_rpm = {} with {tip_range}",
                 with_unit(min, "rpm")
@@ -78,7 +73,7 @@ impl Resolver<'_> {
             "equilibria.release_rotor_speed_rpm",
             &speed_keys,
             release,
-            release > 0.0 && rpm_to_rad_s(release) * rotor.radius_m <= TIP_SPEED_LIMIT_M_S,
+            release > 0.0 && limits::rotor_speed_ok(release, rotor.radius_m),
             &format!("> 0 rpm with {tip_range}"),
         )?;
         Ok(Some(EquilibriaCfg {

@@ -1,18 +1,29 @@
 //! `[initial]` state and `[numerics]`.
 
 use autorotor_core::dynamics::RotorModel;
+use autorotor_core::schedule::Schedule;
 use autorotor_core::simulate::SimulationSpec;
 use autorotor_core::units::{deg_to_rad, rad_s_to_rpm, rpm_to_rad_s};
 
 use crate::config::raw::PerBlade;
 use crate::config::resolved::{InitialCfg, ManeuverCfg, NumericsCfg, RotorCfg, RotorSpeedCfg};
 use crate::config::schema::describe;
-use crate::format::{csv_num, user_units};
+use crate::format::{csv_num, significant, user_units};
 
 use super::{
-    with_unit, Res, Resolver, DEFAULT_OUTPUT_EVERY_STEPS, DEFAULT_SETTLE_REVS, DEFAULT_STEP_DEG,
-    TIP_SPEED_LIMIT_M_S,
+    with_unit, Res, Resolver, ADVANCE_RATIO_LIMIT, DEFAULT_OUTPUT_EVERY_STEPS, DEFAULT_SETTLE_REVS,
+    DEFAULT_STEP_DEG, FLAP_RATE_LIMIT_PER_RAD, TIP_SPEED_LIMIT_M_S,
 };
+
+/// The highest value a schedule takes (tables interpolate monotonically
+/// between their knots).
+fn schedule_max(s: &Schedule) -> f64 {
+    match s {
+        Schedule::Constant(v) => *v,
+        Schedule::Table { values, .. } => values.iter().copied().fold(f64::MIN, f64::max),
+        Schedule::Dip { base, depth, .. } => base.max(base - depth),
+    }
+}
 
 impl Resolver<'_> {
     pub(super) fn initial(&self, rotor: &RotorCfg) -> Res<InitialCfg> {
@@ -77,12 +88,21 @@ impl Resolver<'_> {
             "> −90° and < 90°",
         )?;
         let flap_rate_deg_s = i.flap_rate_deg_s.clone().unwrap_or(PerBlade::All(0.0));
+        // At most one radian of flap per radian of azimuth (docs/theory.md
+        // §3.5): from β = 0 at that rate a blade in vacuum just reaches 90°.
+        let max_rate_deg_s = (FLAP_RATE_LIMIT_PER_RAD * omega.abs().max(1.0)).to_degrees();
         self.per_blade(
             "initial.flap_rate_deg_s",
             &flap_rate_deg_s,
             rotor.blades,
-            &|v| v.abs() <= 1e6,
-            "finite with |β̇| ≤ 1e6 deg/s",
+            &|v| v.abs() <= max_rate_deg_s,
+            &format!(
+                "finite with |β̇0| ≤ {} rad of flap per rad of azimuth × max(|Ω0|, 1 rad/s), \
+                 i.e. |β̇0| ≤ {} deg/s for {speed_key} = {}",
+                FLAP_RATE_LIMIT_PER_RAD,
+                significant(max_rate_deg_s, 5),
+                with_unit(speed, unit)
+            ),
         )?;
         if let Some(v) = i.induced_velocity_m_s {
             self.check(
@@ -99,6 +119,42 @@ impl Resolver<'_> {
             flap_rate_deg_s,
             induced_velocity_m_s: i.induced_velocity_m_s,
         })
+    }
+
+    /// The advance ratio V/(|Ω0|R) at the initial rotor speed, with the
+    /// highest airspeed of the schedule, must be ≤ [`ADVANCE_RATIO_LIMIT`]
+    /// (docs/theory.md §3.5). A stopped start (Ω0 = 0) is exempt: its run
+    /// leaves the domain, if it does, by the blade-fold stop.
+    pub(super) fn initial_advance_ratio(
+        &self,
+        rotor: &RotorCfg,
+        maneuver: &ManeuverCfg,
+        initial: &InitialCfg,
+    ) -> Res<()> {
+        let omega = initial.rotor_speed.rad_s().abs();
+        if omega == 0.0 {
+            return Ok(());
+        }
+        let v_max = schedule_max(&maneuver.airspeed_m_s);
+        let limit_m_s = ADVANCE_RATIO_LIMIT * omega * rotor.radius_m;
+        let (speed_key, speed, unit) = match initial.rotor_speed {
+            RotorSpeedCfg::Rpm(v) => ("initial.rotor_speed_rpm", v, "rpm"),
+            RotorSpeedCfg::RadS(v) => ("initial.rotor_speed_rad_s", v, "rad/s"),
+        };
+        self.check_rel(
+            "maneuver.airspeed_m_s",
+            &[speed_key, "rotor.radius_m"],
+            v_max,
+            v_max <= limit_m_s,
+            &format!(
+                "≤ {} (advance ratio V/(|Ω0|·R) ≤ {} at {speed_key} = {}, R = {}; \
+                 the highest airspeed of the schedule counts)",
+                with_unit(limit_m_s, "m/s"),
+                ADVANCE_RATIO_LIMIT,
+                with_unit(speed, unit),
+                with_unit(rotor.radius_m, "m")
+            ),
+        )
     }
 
     fn per_blade(

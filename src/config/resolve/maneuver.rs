@@ -9,7 +9,7 @@ use crate::config::Purpose;
 use crate::error::ConfigError;
 use crate::format::user_units;
 
-use super::{unit_of, with_unit, Res, Resolver};
+use super::{unit_of, with_unit, Res, Resolver, AIRSPEED_LIMIT_M_S, SHAFT_ANGLE_LIMIT_DEG};
 
 impl Resolver<'_> {
     pub(super) fn maneuver(&self) -> Res<ManeuverCfg> {
@@ -35,11 +35,13 @@ impl Resolver<'_> {
         let shaft = m.shaft_angle_deg.as_ref().ok_or_else(|| {
             self.missing("maneuver.shaft_angle_deg", "the shaft angle must be given")
         })?;
+        // |α_s| ≤ 45°: beyond it the flow through the disk is mostly axial
+        // (docs/theory.md §3.5).
         let shaft_angle_deg = self.schedule(
             "maneuver.shaft_angle_deg",
             shaft,
-            &angle_ok,
-            "> −90° and < 90°",
+            &|v| v.abs() <= SHAFT_ANGLE_LIMIT_DEG,
+            &format!("≥ −{SHAFT_ANGLE_LIMIT_DEG}° and ≤ {SHAFT_ANGLE_LIMIT_DEG}°"),
         )?;
         let airspeed = m
             .airspeed_m_s
@@ -48,8 +50,8 @@ impl Resolver<'_> {
         let airspeed_m_s = self.schedule(
             "maneuver.airspeed_m_s",
             airspeed,
-            &|v| (0.0..=1000.0).contains(&v),
-            "≥ 0 and ≤ 1000 m/s",
+            &|v| (0.0..=AIRSPEED_LIMIT_M_S).contains(&v),
+            &format!("≥ 0 and ≤ {AIRSPEED_LIMIT_M_S} m/s"),
         )?;
         let collective_deg = match (&m.collective_deg, &self.preset) {
             (Some(s), _) => {

@@ -38,6 +38,51 @@ use crate::source::ConfigSource;
 /// Highest tip speed |Ω|·R accepted at the start and tolerated during a run, m/s.
 pub const TIP_SPEED_LIMIT_M_S: f64 = 1500.0;
 
+/// Largest shaft-angle magnitude |α_s| accepted, degrees (docs/theory.md §3.5):
+/// beyond it the flow through the disk is mostly axial, where the
+/// forward-flight momentum relation of §6 does not hold.
+pub const SHAFT_ANGLE_LIMIT_DEG: f64 = 45.0;
+
+/// Highest airspeed accepted, m/s.
+pub const AIRSPEED_LIMIT_M_S: f64 = 1000.0;
+
+/// Largest advance ratio V/(|Ω|R) accepted at the initial (or a trim's fixed)
+/// rotor speed (docs/theory.md §3.5): from μ ≈ 1 on, the flapping may have no
+/// periodic solution and the blades fold.
+pub const ADVANCE_RATIO_LIMIT: f64 = 1.0;
+
+/// Largest initial flap rate, in radians of flap per radian of azimuth:
+/// |β̇0| ≤ this × max(|Ω0|, 1 rad/s) (docs/theory.md §3.5).
+pub const FLAP_RATE_LIMIT_PER_RAD: f64 = 1.0;
+
+/// The rotor-speed limits shared by the configuration and the command-line
+/// options of the steady commands (one home for both).
+pub mod limits {
+    use super::{with_unit, TIP_SPEED_LIMIT_M_S};
+    use crate::format::csv_num;
+    use autorotor_core::units::rad_s_to_rpm;
+
+    /// Highest rotor speed within the tip-speed limit, rpm.
+    pub fn max_rotor_speed_rpm(radius_m: f64) -> f64 {
+        rad_s_to_rpm(TIP_SPEED_LIMIT_M_S / radius_m)
+    }
+
+    /// Whether a rotor speed (rpm, any sign) is within the tip-speed limit.
+    pub fn rotor_speed_ok(rpm: f64, radius_m: f64) -> bool {
+        rpm.is_finite() && rpm.abs() <= max_rotor_speed_rpm(radius_m)
+    }
+
+    /// "tip speed ≤ 1500 m/s, i.e. ≤ 3133.043 rpm for R = 4.572 m".
+    pub fn tip_speed_range(radius_m: f64) -> String {
+        format!(
+            "tip speed ≤ {} m/s, i.e. ≤ {} rpm for R = {}",
+            TIP_SPEED_LIMIT_M_S,
+            csv_num((max_rotor_speed_rpm(radius_m) * 1000.0).floor() / 1000.0),
+            with_unit(radius_m, "m")
+        )
+    }
+}
+
 /// Default azimuth step, degrees.
 const DEFAULT_STEP_DEG: f64 = 1.0;
 /// Default output decimation.
@@ -92,7 +137,7 @@ pub fn parametric_cfg(p: &ParametricAirfoil) -> ParametricCfg {
 }
 
 /// A number with its unit, for messages.
-fn with_unit(v: f64, unit: &str) -> String {
+pub fn with_unit(v: f64, unit: &str) -> String {
     let s = if !v.is_finite() {
         format!("{v}")
     } else {
@@ -148,6 +193,7 @@ pub fn resolve(
     let model = r.model()?;
     let maneuver = r.maneuver()?;
     let initial = r.initial(&rotor)?;
+    r.initial_advance_ratio(&rotor, &maneuver, &initial)?;
     let numerics = r.numerics(&maneuver, &initial)?;
     rotor.stops = r.stops(&rotor, &initial, &numerics)?;
     let equilibria = r.equilibria(&rotor, &initial)?;
