@@ -18,8 +18,9 @@ const EXIT_CODES: &str = "\
 Exit codes:
   0  success
   1  numerical failure: the simulation stopped (non-finite state, inflow solve failed,
-     run-away rotor), a trim did not converge, or no equilibrium was found where one
-     was required; the files written so far are kept
+     run-away rotor, or a blade folded to |β| ≥ 90°, out of the model's domain), a
+     trim did not converge, or no equilibrium was found where one was required; the
+     files written so far are kept
   2  bad input (configuration, command line, airfoil file) or an I/O error";
 
 const STEADY_NOTE: &str = "\

@@ -3,7 +3,7 @@
 //! | exit code | meaning |
 //! |---|---|
 //! | 0 | success |
-//! | 1 | numerical failure: the simulation stopped ([`SimulationError`], or a run-away rotor), a trim did not converge, or no equilibrium was found where one was required |
+//! | 1 | numerical failure: the simulation stopped ([`SimulationError`]: a run-away rotor, or a run that left the model's domain, e.g. a blade folded to \|β\| ≥ 90°), a trim did not converge, or no equilibrium was found where one was required |
 //! | 2 | bad input (configuration, command line) or an I/O error |
 //!
 //! Configuration errors are [`miette`] diagnostics that point at the offending

@@ -1,9 +1,11 @@
 //! Running a simulation into an output directory.
 //!
-//! A run that runs away (tip speed beyond the resolver's limit) or needs too
-//! many steps is stopped by the core (`SimulationError::Runaway`,
-//! `StepLimit`); the files written so far are kept and flushed, and the
-//! failure is reported with exit code 1.
+//! A run that runs away (tip speed beyond the resolver's limit), leaves the
+//! model's domain (a blade folded to |β| ≥ 90°, docs/theory.md §3.5) or needs
+//! too many steps is stopped by the core (`SimulationError::Runaway`,
+//! `BladeFolded`, `StepLimit`); the files written so far are kept and
+//! flushed (history.csv ends on the last state), and the failure is reported
+//! with exit code 1 and that state.
 
 use std::fs::File;
 use std::path::{Path, PathBuf};

@@ -343,6 +343,35 @@ fn val_paper_fig12_accelerates_from_above_the_hump() {
     assert!(text.starts_with("hump speed "), "{text}");
 }
 
+/// Issue 10 item 11: the Fig. 12 hump speed of `reproduce` and that of
+/// `autorotor hump examples/fig12.toml` come from one function (docs/theory.md
+/// §8.4); they once differed by 0.13 rad/s (29.774 vs 29.904).
+#[test]
+fn fig12_hump_is_the_hump_commands() {
+    let text = check("fig12_acceleration")["ours"].as_str().unwrap();
+    let ours: f64 = text
+        .strip_prefix("hump speed ")
+        .and_then(|t| t.split(" rad/s").next())
+        .and_then(|t| t.parse().ok())
+        .unwrap_or_else(|| panic!("{text}"));
+    let dir = TempDir::new().unwrap();
+    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/fig12.toml");
+    let o = Command::new(BIN)
+        .arg("hump")
+        .arg(&example)
+        .arg("--quiet")
+        .arg("--out")
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let hump: Value =
+        serde_json::from_str(&fs::read_to_string(dir.path().join("hump.json")).unwrap()).unwrap();
+    let rad_s = hump["hump_speed"]["rotor_speed_rad_s"].as_f64().unwrap();
+    // The report prints two decimals.
+    assert!((ours - rad_s).abs() <= 0.005 + 1e-9, "{ours} vs {rad_s}");
+}
+
 /// The model-choice study and Table 3 as the experiment was run: the report
 /// shows the numbers of its CSVs, and a release into a ramping tunnel needs
 /// a larger shaft angle than an instant one (the unloaded rotor slows first).

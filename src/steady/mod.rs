@@ -187,12 +187,18 @@ pub fn equilibrium_error_text(e: &autorotor_core::equilibria::EquilibriumError) 
                     "no periodic trim".to_string()
                 }
             };
+            let rpm = |w: f64| {
+                crate::config::resolve::with_unit(
+                    crate::format::user_units(w, rad_s_to_rpm, autorotor_core::units::rpm_to_rad_s),
+                    "rpm",
+                )
+            };
             format!(
-                "no stable autorotation between {} and {} rpm: net torque {} at the low end and \
+                "no stable autorotation between {} and {}: net torque {} at the low end and \
                  {} at the high end{detail}; widen [equilibria] (equilibria.min_rotor_speed_rpm, \
                  equilibria.max_rotor_speed_rpm) or add equilibria.points",
-                sig(rad_s_to_rpm(*omega_lo_rad_s), 6),
-                sig(rad_s_to_rpm(*omega_hi_rad_s), 6),
+                rpm(*omega_lo_rad_s),
+                rpm(*omega_hi_rad_s),
                 torque(*torque_lo_nm),
                 torque(*torque_hi_nm),
             )

@@ -179,7 +179,7 @@ pub enum SimulationError {
     },
     #[error("initial conditions: {0}")]
     Initial(String),
-    #[error("the rotor ran away: at t = {t_s:.6} s the tip speed |Ω|R = {tip_speed_m_s:.1} m/s was above the limit of {limit_m_s} m/s")]
+    #[error("the rotor ran away: at t = {t_s:.6} s the tip speed |Ω|R = {} m/s was above the limit of {limit_m_s} m/s", above(.tip_speed_m_s, .limit_m_s))]
     Runaway {
         t_s: f64,
         tip_speed_m_s: f64,
@@ -205,6 +205,16 @@ pub enum SimulationError {
         t_s: f64,
         duration_s: f64,
     },
+}
+
+/// `v` (> `limit`) with the fewest decimals (at least one) that still read
+/// as above `limit`, for messages.
+fn above(v: &f64, limit: &f64) -> String {
+    let (v, limit) = (*v, *limit);
+    (1..=17)
+        .map(|d| format!("{v:.d$}"))
+        .find(|s| s.parse::<f64>().is_ok_and(|x| x > limit))
+        .unwrap_or_else(|| format!("{v}"))
 }
 
 /// Quasi-static inflow: thrust averaged over the last 1/b revolution.

@@ -361,3 +361,43 @@ fn reference_implementation_section_12_6ft_deceleration() {
         "decelerates throughout"
     );
 }
+
+/// docs/theory.md §3.5: a blade thrown past |β| = 90° has left the model's
+/// domain (it folds against the hub). The run stops with the typed domain
+/// event, giving the blade, its flap angle and the state; the offending state
+/// is the last record. Released at 85° flap with 2200 °/s upward, the 30 ft
+/// blade passes 90° within a few steps.
+#[test]
+fn blade_fold_stops_the_run_with_a_domain_event() {
+    let model = prototype_model(ModelOptions::default());
+    let man = Maneuver::steady(deg_to_rad(4.0), V_30FT, deg_to_rad(6.0));
+    let om0 = rpm_to_rad_s(380.0);
+    let spec = SimulationSpec::for_rotor_speed(0.05, om0);
+    let mut init = InitialConditions::uniform(3, om0, deg_to_rad(85.0));
+    init.flap_rate_rad_s = vec![deg_to_rad(2200.0); 3];
+    let mut rec = Tail::default();
+    let err = simulate(&model, &man, &init, &spec, &mut rec).unwrap_err();
+    let SimulationError::BladeFolded {
+        t_s,
+        blade,
+        flap_deg,
+        rotor_speed_rad_s,
+        ..
+    } = err
+    else {
+        panic!("expected BladeFolded, got {err:?}");
+    };
+    assert!((1..=3).contains(&blade), "{blade}");
+    assert!(
+        flap_deg.abs() >= 90.0 && flap_deg.abs() < 95.0,
+        "{flap_deg}"
+    );
+    assert!(t_s > 0.0 && t_s < 0.05, "{t_s}");
+    assert!(rotor_speed_rad_s.is_finite());
+    assert_eq!(
+        rec.t_s.last().copied(),
+        Some(t_s),
+        "the last record is the fold"
+    );
+    assert!(err.to_string().contains("folded"), "{err}");
+}
