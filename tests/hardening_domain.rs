@@ -142,7 +142,7 @@ fn initial_flap_rate_beyond_one_rad_per_rad_is_bad_input() {
 }
 
 /// `airspeed_m_s = 1000` drove the rotor to −53 rpm and 223° of flap: the
-/// advance ratio at the initial rotor speed is limited (V ≤ |Ω0|·R).
+/// advance ratio at the initial rotor speed is limited (V ≤ 2·|Ω0|·R).
 #[test]
 fn airspeed_beyond_the_advance_ratio_limit_is_bad_input() {
     let tmp = TempDir::new().unwrap();
@@ -158,8 +158,8 @@ fn airspeed_beyond_the_advance_ratio_limit_is_bad_input() {
         err.contains("maneuver.airspeed_m_s") && err.contains("advance ratio"),
         "{err}"
     );
-    // |Ω0|·R = 39.79 rad/s × 4.572 m.
-    assert!(err.contains("181.93"), "{err}");
+    // 2·|Ω0|·R = 2 × 39.79 rad/s × 4.572 m.
+    assert!(err.contains("363.87"), "{err}");
 }
 
 /// A ±89° shaft-angle schedule gave 397° of flap: each value of a schedule

@@ -94,7 +94,7 @@ pub const KEYS: &[KeyInfo] = &[
     k("initial.induced_velocity_m_s", "initial induced velocity", "m/s", "|v_i| ≤ 1000 m/s", "solved from Glauert at the initial state"),
     k("maneuver.duration_s", "simulated time after settling", "s", "> 0 and ≤ 100000 s", "required by `simulate`; the steady commands (trim, torque-curve, hump, sweep) do not use it"),
     k("maneuver.shaft_angle_deg", "shaft angle of attack α_s(t), positive aft tilt", "deg", "≥ −45° and ≤ 45°", "required"),
-    k("maneuver.airspeed_m_s", "airspeed V(t)", "m/s", "≥ 0 and ≤ 1000 m/s, and V/(|Ω0|·R) ≤ 1 at a turning initial rotor speed (the schedule's highest V)", "required"),
+    k("maneuver.airspeed_m_s", "airspeed V(t)", "m/s", "≥ 0 and ≤ 1000 m/s, and V/(|Ω0|·R) ≤ 2 at a turning initial rotor speed (the schedule's highest V)", "required"),
     k("maneuver.collective_deg", "collective pitch θ0(t)", "deg", "> −90° and < 90°", "the preset's collective; required without a preset"),
     k("maneuver.external_torque_nm", "external shaft torque Q_ext(t), prerotator > 0, friction < 0", "N·m", "|Q_ext| ≤ 1e9 N·m", "0"),
     k("equilibria.min_rotor_speed_rpm", "lowest rotor speed of the torque-curve scan and the autorotation search", "rpm", "> 0 and < equilibria.max_rotor_speed_rpm", "10 % of |initial rotor speed|"),

@@ -46,10 +46,10 @@ pub const SHAFT_ANGLE_LIMIT_DEG: f64 = 45.0;
 /// Highest airspeed accepted, m/s.
 pub const AIRSPEED_LIMIT_M_S: f64 = 1000.0;
 
-/// Largest advance ratio V/(|Ω|R) accepted at the initial (or a trim's fixed)
-/// rotor speed (docs/theory.md §3.5): from μ ≈ 1 on, the flapping may have no
-/// periodic solution and the blades fold.
-pub const ADVANCE_RATIO_LIMIT: f64 = 1.0;
+/// Largest advance ratio V/(|Ω|R) accepted at the initial (or an inverse
+/// trim's target) rotor speed (docs/theory.md §3.5): hinged-blade flapping
+/// loses its stability near μ ≈ 2.2, beyond which the blades diverge.
+pub const ADVANCE_RATIO_LIMIT: f64 = 2.0;
 
 /// Largest initial flap rate, in radians of flap per radian of azimuth:
 /// |β̇0| ≤ this × max(|Ω0|, 1 rad/s) (docs/theory.md §3.5).
