@@ -427,7 +427,7 @@ pub fn run() -> Result<Transients, AppError> {
         .flat_map(|k| Variant::ALL.map(|v| (k, v)))
         .collect();
     let ((fig11, fig12), runs) = rayon::join(
-        || rayon::join(|| run_input(Input::example(&FIG11)), || acceleration()),
+        || rayon::join(|| run_input(Input::example(&FIG11)), acceleration),
         || {
             variants
                 .par_iter()
