@@ -20,7 +20,9 @@ Exit codes:
   1  numerical failure: the simulation stopped (non-finite state, inflow solve failed,
      run-away rotor), a trim did not converge, or no equilibrium was found where one
      was required; the files written so far are kept
-  2  bad input (configuration, command line, airfoil file) or an I/O error";
+  2  bad input (configuration, command line, airfoil file) or an I/O error
+130  interrupted by SIGINT (Ctrl-C), 143 by SIGTERM: the files being written are
+     removed, so no output that looks complete is left (the shell's 128 + signal)";
 
 const STEADY_NOTE: &str = "\
 CONFIG is the TOML file of `autorotor simulate` (its --help lists the keys); the
@@ -413,6 +415,7 @@ pub fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
+    crate::files::install_signal_handlers();
     match dispatch(&cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
@@ -423,7 +426,10 @@ pub fn main() -> ExitCode {
     }
 }
 
-fn report(err: AppError) {
+fn report(mut err: AppError) {
+    if let AppError::Config(c) = &mut err {
+        c.shorten_snippet();
+    }
     let _ = miette::set_hook(Box::new(|_| {
         Box::new(
             miette::MietteHandlerOpts::new()

@@ -69,6 +69,22 @@ impl ConfigError {
         }
     }
 
+    /// Cut the long lines of the source snippet (see
+    /// [`crate::source::shorten`]) and the long words of the message, label
+    /// and help ([`crate::source::cut_long_words`]), so that a huge value is
+    /// never printed whole.
+    pub fn shorten_snippet(&mut self) {
+        use crate::source::cut_long_words;
+        self.message = cut_long_words(&self.message);
+        self.label = cut_long_words(&self.label);
+        self.help = self.help.as_deref().map(cut_long_words);
+        if let (Some(src), Some(span)) = (&self.source, &self.span) {
+            let (text, span) = crate::source::shorten(src.inner(), span.clone());
+            self.source = Some(Box::new(NamedSource::new(src.name(), text)));
+            self.span = Some(span);
+        }
+    }
+
     /// Add or replace the help line.
     pub fn with_help(mut self, help: impl Into<String>) -> ConfigError {
         self.help = Some(help.into());
@@ -187,7 +203,8 @@ impl Diagnostic for AppError {
         match self {
             AppError::Config(e) => e.help(),
             AppError::Simulation(_) => Some(Box::new(
-                "the outputs written so far are in the output directory; a smaller \
+                "the outputs written so far are in the output directory (its summary.json \
+                 says \"complete\": false and why); a smaller \
                  numerics.step_deg, a different [initial] state or milder [maneuver] inputs \
                  may help (exit code 1)",
             )),

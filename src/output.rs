@@ -4,7 +4,9 @@
 //!   name (see [`history_header`]).
 //! - `azimuth.csv`: each blade passing ψ = 0° and 180° (`t_s, blade,
 //!   azimuth_deg, beta_deg`).
-//! - `summary.json`: extremes, initial and final state ([`summary_json`]).
+//! - `summary.json`: `"complete": true`, extremes, initial and final state
+//!   ([`summary_json`]); after a numerical failure `"complete": false` and
+//!   why ([`incomplete_summary_json`]).
 //!
 //! Derived quantities (docs/theory.md §5): wind-axis rotor lift
 //! $L = T\cos\alpha_s - H\sin\alpha_s$ and drag $D = T\sin\alpha_s + H\cos\alpha_s$;
@@ -318,6 +320,9 @@ struct SummaryJson<'a> {
     autorotor_version: &'a str,
     preset: Option<&'a str>,
     blades: usize,
+    /// The run reached `maneuver.duration_s` (always true here; a stopped
+    /// run's summary is [`incomplete_summary_json`]).
+    complete: bool,
     steps: usize,
     final_time_s: f64,
     history_rows: usize,
@@ -361,6 +366,7 @@ pub fn summary_json(s: &Summary, input: &SummaryInput) -> String {
         autorotor_version: env!("CARGO_PKG_VERSION"),
         preset: input.preset,
         blades: input.blades,
+        complete: true,
         steps: s.steps,
         final_time_s: s.final_time_s,
         history_rows: input.history_rows,
@@ -385,6 +391,34 @@ pub fn summary_json(s: &Summary, input: &SummaryInput) -> String {
         // Serialising these plain structs cannot fail; keep a valid file anyway.
         format!("{{\"error\": \"{e}\"}}")
     });
+    text.push('\n');
+    text
+}
+
+/// `summary.json` of a run stopped by a numerical failure: `"complete":
+/// false`, why it stopped, and how much was written.
+pub fn incomplete_summary_json(stopped: &str, input: &SummaryInput) -> String {
+    #[derive(Serialize)]
+    struct Stopped<'a> {
+        autorotor_version: &'a str,
+        preset: Option<&'a str>,
+        blades: usize,
+        complete: bool,
+        stopped: &'a str,
+        history_rows: usize,
+        azimuth_crossings: usize,
+    }
+    let json = Stopped {
+        autorotor_version: env!("CARGO_PKG_VERSION"),
+        preset: input.preset,
+        blades: input.blades,
+        complete: false,
+        stopped,
+        history_rows: input.history_rows,
+        azimuth_crossings: input.azimuth_crossings,
+    };
+    let mut text =
+        serde_json::to_string_pretty(&json).unwrap_or_else(|_| "{\"complete\": false}".to_string());
     text.push('\n');
     text
 }

@@ -2,10 +2,10 @@
 //!
 //! A run that runs away (tip speed beyond the resolver's limit) or needs too
 //! many steps is stopped by the core (`SimulationError::Runaway`,
-//! `StepLimit`); the files written so far are kept and flushed, and the
-//! failure is reported with exit code 1.
+//! `StepLimit`); the files written so far are kept and flushed,
+//! `summary.json` says `"complete": false` and why, and the failure is
+//! reported with exit code 1.
 
-use std::fs::File;
 use std::path::{Path, PathBuf};
 
 use autorotor_core::simulate::{simulate, Summary};
@@ -13,7 +13,10 @@ use autorotor_core::simulate::{simulate, Summary};
 use crate::config::build::RunSetup;
 use crate::config::Resolved;
 use crate::error::AppError;
-use crate::output::{summary_json, CsvRecorder, DegreeInputs, Derived, SummaryInput};
+use crate::files::{self, Outputs, Staged};
+use crate::output::{
+    incomplete_summary_json, summary_json, CsvRecorder, DegreeInputs, Derived, SummaryInput,
+};
 
 /// File names in the output directory.
 pub const HISTORY_CSV: &str = "history.csv";
@@ -31,40 +34,25 @@ pub struct Outcome {
     pub files: Vec<PathBuf>,
 }
 
-fn create(path: &Path) -> Result<File, AppError> {
-    File::create(path).map_err(|e| AppError::io(format!("cannot create {}", path.display()), e))
-}
-
-fn write(path: &Path, text: &str) -> Result<(), AppError> {
-    std::fs::write(path, text)
-        .map_err(|e| AppError::io(format!("cannot write {}", path.display()), e))
-}
-
 /// Run `setup` and write the four output files into `out_dir` (created if
 /// missing). `config.resolved.toml` is written first, so it is there even
-/// when the run fails.
+/// when the run fails. `history.csv` and `azimuth.csv` are written under
+/// temporary names and renamed when the run ends; `summary.json` comes last
+/// and says `"complete": true`. A run stopped by a numerical failure keeps
+/// what it wrote and its `summary.json` says `"complete": false` and why; an
+/// interrupted run (SIGINT/SIGTERM) leaves none of the three.
 pub fn run(setup: RunSetup, resolved: &Resolved, out_dir: &Path) -> Result<Outcome, AppError> {
-    std::fs::create_dir_all(out_dir).map_err(|e| {
-        AppError::io(
-            format!("cannot create the output directory {}", out_dir.display()),
-            e,
-        )
-    })?;
-    // A summary left by an earlier run must not outlive a failed one.
-    let summary_path = out_dir.join(SUMMARY_JSON);
-    match std::fs::remove_file(&summary_path) {
-        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-            return Err(AppError::io(
-                format!("cannot replace {}", summary_path.display()),
-                e,
-            ))
-        }
-        _ => {}
+    files::ensure_dir(out_dir)?;
+    // Outputs left by an earlier run must not outlive a failed or interrupted one.
+    for name in [SUMMARY_JSON, HISTORY_CSV, AZIMUTH_CSV] {
+        files::remove_stale(out_dir, name)?;
     }
-    let resolved_path = out_dir.join(RESOLVED_TOML);
-    write(&resolved_path, &resolved.to_toml())?;
-    let history_path = out_dir.join(HISTORY_CSV);
-    let azimuth_path = out_dir.join(AZIMUTH_CSV);
+    let resolved_path = files::write(out_dir, RESOLVED_TOML, &resolved.to_toml())?;
+    let history = Staged::new(out_dir, HISTORY_CSV, "")?;
+    let azimuth = Staged::new(out_dir, AZIMUTH_CSV, "")?;
+    let summary_path = out_dir.join(SUMMARY_JSON);
+    files::check_target(&summary_path)?;
+    let history_path = history.path().to_path_buf();
 
     let degrees = DegreeInputs {
         shaft_angle_deg: resolved.maneuver.shaft_angle_deg.clone(),
@@ -73,8 +61,8 @@ pub fn run(setup: RunSetup, resolved: &Resolved, out_dir: &Path) -> Result<Outco
     let mut recorder = CsvRecorder::create(
         setup.model.clone(),
         Some(degrees),
-        create(&history_path)?,
-        create(&azimuth_path)?,
+        history.create()?,
+        azimuth.create()?,
     )
     .map_err(|e| AppError::io(format!("cannot write {}", history_path.display()), e))?;
     let result = simulate(
@@ -84,11 +72,31 @@ pub fn run(setup: RunSetup, resolved: &Resolved, out_dir: &Path) -> Result<Outco
         &setup.spec,
         &mut recorder,
     );
-    let flushed = recorder
+    recorder
         .finish()
-        .map_err(|e| AppError::io(format!("cannot write {}", history_path.display()), e));
-    let summary = result.map_err(AppError::Simulation)?;
-    flushed?;
+        .map_err(|e| AppError::io(format!("cannot write {}", history_path.display()), e))?;
+    let mut outputs = Outputs::new();
+    let history_path = outputs.commit(history)?;
+    let azimuth_path = outputs.commit(azimuth)?;
+    let summary = match result {
+        Ok(s) => s,
+        Err(e) => {
+            // Keep what was written, marked as a stopped run.
+            let json = incomplete_summary_json(
+                &e.to_string(),
+                &SummaryInput {
+                    preset: resolved.preset.as_deref(),
+                    blades: resolved.rotor.blades,
+                    history_rows: recorder.rows,
+                    azimuth_crossings: recorder.crossings,
+                    last: recorder.last,
+                },
+            );
+            outputs.write(out_dir, SUMMARY_JSON, &json)?;
+            outputs.finish();
+            return Err(AppError::Simulation(e));
+        }
+    };
 
     let json = summary_json(
         &summary,
@@ -100,7 +108,8 @@ pub fn run(setup: RunSetup, resolved: &Resolved, out_dir: &Path) -> Result<Outco
             last: recorder.last,
         },
     );
-    write(&summary_path, &json)?;
+    let summary_path = outputs.write(out_dir, SUMMARY_JSON, &json)?;
+    outputs.finish();
     Ok(Outcome {
         summary,
         history_rows: recorder.rows,

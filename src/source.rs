@@ -296,9 +296,126 @@ pub fn line_span(text: &str, line: usize) -> std::ops::Range<usize> {
     text.len()..text.len()
 }
 
+/// The longest source line an error snippet shows, in characters; a longer
+/// line is cut to this many around the error, with "…" where text is left out.
+pub const SNIPPET_LINE_CHARS: usize = 200;
+
+/// Characters shown before the span when its line is cut.
+const SNIPPET_LEAD_CHARS: usize = 60;
+
+/// `text` for an error snippet: every line longer than
+/// [`SNIPPET_LINE_CHARS`] cut (around `span` on the line that holds its
+/// start, else from its beginning) with "…" for what is left out, and `span`
+/// moved onto the shortened text (its end kept within the shown part of its
+/// first line). Line numbers are unchanged.
+pub fn shorten(text: &str, span: Range<usize>) -> (String, Range<usize>) {
+    const CUT: &str = "…";
+    let mut out = String::with_capacity(text.len().min(1 << 20));
+    let (mut start, mut end) = (None, None);
+    let mut offset = 0;
+    for piece in text.split_inclusive('\n') {
+        let body = piece.trim_end_matches(['\n', '\r']);
+        let line_end = &piece[body.len()..];
+        let holds = span.start >= offset && span.start <= offset + body.len();
+        if body.chars().nth(SNIPPET_LINE_CHARS).is_none() {
+            if holds {
+                start = Some(out.len() + span.start - offset);
+                end = Some(out.len() + span.end.min(offset + body.len()) - offset);
+            }
+            out.push_str(piece);
+        } else {
+            // Byte offsets of the characters of the line.
+            let bounds: Vec<usize> = body.char_indices().map(|(i, _)| i).collect();
+            let first = if holds {
+                let at = bounds.partition_point(|&b| b < span.start - offset);
+                at.saturating_sub(SNIPPET_LEAD_CHARS)
+            } else {
+                0
+            };
+            let last = (first + SNIPPET_LINE_CHARS).min(bounds.len());
+            let (from, to) = (
+                bounds[first],
+                bounds.get(last).copied().unwrap_or(body.len()),
+            );
+            if first > 0 {
+                out.push_str(CUT);
+            }
+            if holds {
+                let rel = (span.start - offset).clamp(from, to);
+                start = Some(out.len() + rel - from);
+                let rel_end = span.end.saturating_sub(offset).clamp(rel, to);
+                end = Some(out.len() + rel_end - from);
+            }
+            out.push_str(&body[from..to]);
+            if to < body.len() {
+                out.push_str(CUT);
+            }
+            out.push_str(line_end);
+        }
+        offset += piece.len();
+    }
+    let start = start.unwrap_or(out.len());
+    let end = end.unwrap_or(start).max(start);
+    (out, start..end)
+}
+
+/// The longest run of non-blank characters a message shows (a value quoted
+/// from the file, such as a huge string); longer runs are cut with "…".
+pub const MESSAGE_WORD_CHARS: usize = 200;
+
+/// `message` with every run of non-blank characters longer than
+/// [`MESSAGE_WORD_CHARS`] cut to that many, followed by "…".
+pub fn cut_long_words(message: &str) -> String {
+    let mut out = String::with_capacity(message.len().min(4096));
+    let mut run = 0usize;
+    let mut cut = false;
+    for c in message.chars() {
+        if c.is_whitespace() {
+            run = 0;
+            cut = false;
+            out.push(c);
+        } else if run < MESSAGE_WORD_CHARS {
+            run += 1;
+            out.push(c);
+        } else if !cut {
+            cut = true;
+            out.push('…');
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn long_lines_are_cut_in_snippets() {
+        let long = "x".repeat(5_000_000);
+        let text = format!("a = 1\nname = \"{long}\"\nb = {}\n", "2".repeat(300));
+        let span = 14..14 + long.len();
+        let (short, s) = shorten(&text, span);
+        assert!(short.len() < 1200, "{}", short.len());
+        assert_eq!(short.lines().count(), 3);
+        assert!(short
+            .lines()
+            .all(|l| l.chars().count() <= SNIPPET_LINE_CHARS + 2));
+        assert!(short.lines().nth(1).unwrap().ends_with('…'));
+        assert!(short.lines().nth(2).unwrap().ends_with('…'));
+        assert!(short[s.clone()].starts_with('x') && !s.is_empty());
+        // The span past a cut start: the window opens shortly before it.
+        let text = format!("k = \"{}é\" # here\n", "y".repeat(1000));
+        let at = text.find('é').unwrap();
+        let (short, s) = shorten(&text, at..at + 'é'.len_utf8());
+        assert_eq!(&short[s], "é");
+        assert!(short.starts_with('…'));
+        // Short texts are unchanged.
+        let (same, s) = shorten("a = 1\nb = 2\n", 6..11);
+        assert_eq!((same.as_str(), s), ("a = 1\nb = 2\n", 6..11));
+        // Quoted values in messages.
+        let m = cut_long_words(&format!("found string \"{}\" here", "z".repeat(10_000)));
+        assert_eq!(m, format!("found string \"{}… here", "z".repeat(199)));
+    }
 
     const TEXT: &str = "preset = \"x\"\n[rotor]\nradius_m = 3.0 # c\n\
                         [initial]\nflap_deg = [1, 2, 3]\n\

@@ -420,7 +420,7 @@ fn airfoil_error(e: &AirfoilError, key: &str, path: &Path, src: &ConfigSource) -
     let help = "polar CSV format: a header row alpha_deg, cl, cd[, cm][, re], then one row of \
                 numbers per angle, α strictly increasing; `#` starts a comment line";
     if let AirfoilError::Parse { line, message, .. } = e {
-        if let Ok(text) = std::fs::read_to_string(path) {
+        if let Ok(text) = crate::files::read_text(path, crate::files::MAX_AIRFOIL_BYTES, "") {
             let span = crate::source::line_span(&text, *line);
             let name = path.display().to_string();
             return ConfigError {

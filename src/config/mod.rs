@@ -37,12 +37,11 @@ pub struct Loaded {
 
 /// Read a configuration file's text.
 pub fn read(path: &Path) -> Result<String, AppError> {
-    std::fs::read_to_string(path).map_err(|e| {
-        AppError::io(
-            format!("cannot read the configuration file {}", path.display()),
-            e,
-        )
-    })
+    crate::files::read_text(
+        path,
+        crate::files::MAX_CONFIG_BYTES,
+        "the configuration file",
+    )
 }
 
 /// The directory relative airfoil paths of the file at `path` are taken from.

@@ -283,23 +283,15 @@ pub fn save(fig: &Figure, path: &Path) -> Result<PathBuf, AppError> {
             }
             let small = downsample(&big, (w, h), s);
             // The encoder picks the format from the extension: keep `.png` last.
-            let tmp = dir.join(format!(".{name}.{}.tmp.png", std::process::id()));
-            let encoded = {
-                let mut backend = BitMapBackend::new(&tmp, (w, h));
+            let staged = crate::files::Staged::new(&dir, &name, ".png")?;
+            {
+                let mut backend = BitMapBackend::new(staged.tmp_path(), (w, h));
                 backend
                     .blit_bitmap((0, 0), (w, h), &small)
                     .and_then(|()| backend.present())
-                    .map_err(|e| fail(e.to_string()))
-            };
-            let out = dir.join(&name);
-            let moved = encoded.and_then(|()| {
-                std::fs::rename(&tmp, &out)
-                    .map_err(|e| AppError::io(format!("cannot write {}", out.display()), e))
-            });
-            if moved.is_err() {
-                let _ = std::fs::remove_file(&tmp);
+                    .map_err(|e| fail(e.to_string()))?;
             }
-            moved.map(|()| out)
+            staged.commit()
         }
     }
 }

@@ -24,28 +24,50 @@ const DEGREE_STEPS: [(f64, usize); 10] = [
     (180.0, 4),
 ];
 
+/// The most major ticks an axis gets: a step that would give more is widened
+/// tenfold until it does not (so any finite range, however wide, has a few
+/// ticks and never an allocation the size of the range).
+const MAX_MAJOR_TICKS: f64 = 1000.0;
+
 impl Ticks {
     /// Ticks at multiples of `step` within [lo, hi], with `subdivisions` minor
-    /// intervals per major one.
+    /// intervals per major one; `step` is widened tenfold (and the minor ticks
+    /// dropped) while it would give more than [`MAX_MAJOR_TICKS`]. A range
+    /// that is not finite, or reversed, has no ticks.
     pub fn with_step(lo: f64, hi: f64, step: f64, subdivisions: usize) -> Ticks {
-        let multiples = |step: f64| -> Vec<f64> {
-            if !(step > 0.0 && lo.is_finite() && hi.is_finite() && lo <= hi) {
+        let usable =
+            |s: f64| s > 0.0 && s.is_finite() && lo.is_finite() && hi.is_finite() && lo <= hi;
+        // The number of multiples of `s` in [lo, hi], in f64 (no integer overflow).
+        let span_of = |s: f64| (hi / s + 1e-9).floor() - (lo / s - 1e-9).ceil();
+        let mut step = step;
+        let mut subdivisions = subdivisions;
+        if usable(step) {
+            while usable(step * 10.0) && !(span_of(step) <= MAX_MAJOR_TICKS) {
+                step *= 10.0;
+                subdivisions = 1;
+            }
+        }
+        let multiples = |step: f64, max: f64| -> Vec<f64> {
+            if !usable(step) {
                 return Vec::new();
             }
-            let first = (lo / step - 1e-9).ceil() as i64;
-            let last = (hi / step + 1e-9).floor() as i64;
-            // A guard against absurd counts (never reached by the steps chosen here).
-            if last - first > 10_000 {
+            let first = (lo / step - 1e-9).ceil();
+            let intervals = span_of(step);
+            if !(intervals <= max) {
                 return Vec::new();
             }
-            (first..=last)
-                .map(|k| clean_zero(k as f64 * step))
+            if intervals < 0.0 {
+                return Vec::new();
+            }
+            (0..=intervals as usize)
+                .map(|k| clean_zero((first + k as f64) * step))
+                .filter(|v| v.is_finite())
                 .collect()
         };
-        let major = multiples(step);
+        let major = multiples(step, MAX_MAJOR_TICKS);
         let minor = if subdivisions > 1 {
             let fine = step / subdivisions as f64;
-            multiples(fine)
+            multiples(fine, MAX_MAJOR_TICKS * subdivisions as f64)
                 .into_iter()
                 .filter(|v| major.iter().all(|m| (m - v).abs() > 1e-9 * step))
                 .collect()
@@ -69,7 +91,7 @@ impl Ticks {
             .iter()
             .copied()
             .find(|(s, _)| span / s <= 10.0 + 1e-9)
-            .unwrap_or((360.0, 4));
+            .unwrap_or_else(|| nice_step(span, 10));
         Ticks::with_step(lo_deg, hi_deg, step, sub)
     }
 }
@@ -113,11 +135,14 @@ pub fn padded_range(
         (lo, hi) = (0.0, 1.0);
     }
     if hi - lo <= 1e-12 * hi.abs().max(1.0) {
-        (lo, hi) = (lo - 0.5, hi + 0.5);
+        // Flat data: a unit range, or a relative one where 0.5 is below the
+        // rounding of the value.
+        let w = 0.5f64.max(hi.abs() * 1e-6);
+        (lo, hi) = ((lo - w).max(-f64::MAX), (hi + w).min(f64::MAX));
     }
     let span = hi - lo;
-    let pad = 0.04 * span;
-    let (step, sub) = nice_step(span + 2.0 * pad, max_intervals);
+    let pad = if span.is_finite() { 0.04 * span } else { 0.0 };
+    let (step, sub) = nice_step((span + 2.0 * pad).min(f64::MAX), max_intervals);
     // End on a tick when one lies within the padding, clear of the data (a grid
     // line just inside the frame looks like a doubled axis).
     let snap = |end: f64, data: f64, tick: f64| {
@@ -129,8 +154,8 @@ pub fn padded_range(
             end
         }
     };
-    let lo_end = snap(lo - pad, lo, (lo / step - 1e-9).floor() * step);
-    let hi_end = snap(hi + pad, hi, (hi / step + 1e-9).ceil() * step);
+    let lo_end = snap(lo - pad, lo, (lo / step - 1e-9).floor() * step).max(-f64::MAX);
+    let hi_end = snap(hi + pad, hi, (hi / step + 1e-9).ceil() * step).min(f64::MAX);
     (
         (lo_end, hi_end),
         Ticks::with_step(lo_end, hi_end, step, sub),
@@ -213,6 +238,50 @@ mod tests {
         assert!(lo < hi);
         let ((lo, hi), _) = padded_range([2.0, 2.0], false, 8);
         assert!(lo < 2.0 && hi > 2.0);
+    }
+
+    /// Any finite range, however wide, narrow or degenerate, gets a bounded
+    /// number of finite ticks and no panic (a −1e25° α once gave
+    /// "capacity overflow").
+    #[test]
+    fn ticks_are_bounded_for_any_range() {
+        let ranges = [
+            (-1e25, 5.0),
+            (-1e16, 5.0),
+            (-f64::MAX, f64::MAX),
+            (0.0, f64::MAX),
+            (1e300, 1e300),
+            (5.0, 5.0),
+            (0.0, 1e-300),
+            (-1e-320, 1e-320),
+            (f64::NAN, 1.0),
+            (0.0, f64::INFINITY),
+            (3.0, -3.0),
+        ];
+        for (lo, hi) in ranges {
+            let all = [
+                Ticks::degrees(lo, hi),
+                Ticks::nice(lo, hi, 8),
+                Ticks::with_step(lo, hi, 1e-300, 5),
+                Ticks::with_step(lo, hi, 1.0, 5),
+                Ticks::with_step(lo, hi, f64::MAX, 5),
+                Ticks::with_step(lo, hi, 0.0, 5),
+            ];
+            for t in all {
+                assert!(t.major.len() <= 1001, "{lo} {hi}: {}", t.major.len());
+                assert!(t.minor.len() <= 5005, "{lo} {hi}: {}", t.minor.len());
+                assert!(t.major.iter().chain(&t.minor).all(|v| v.is_finite()));
+            }
+            let ((a, b), t) = padded_range([lo, hi], false, 8);
+            assert!(
+                a.is_finite() && b.is_finite() && a < b,
+                "{lo} {hi}: {a} {b}"
+            );
+            assert!(t.major.len() <= 1001);
+        }
+        // A wide angle axis still gets a handful of labelled ticks.
+        let t = Ticks::degrees(-1e25, 5.0);
+        assert!(!t.major.is_empty() && t.major.len() <= 11, "{:?}", t.major);
     }
 
     #[test]

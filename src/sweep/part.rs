@@ -16,6 +16,10 @@ use crate::error::AppError;
 use crate::files;
 use crate::format::json_pretty;
 
+/// The largest part file read (256 MiB): a part holds one row per grid point
+/// (about 1 kB each), so this allows a quarter of a million points per shard.
+const MAX_PART_BYTES: u64 = 256 * autorotor_core::textfile::MIB;
+
 /// The `format` field of a part file.
 pub const FORMAT: &str = "autorotor-sweep-part";
 /// The `format_version` written (and the only one read).
@@ -77,9 +81,7 @@ impl Part {
     /// checks the parts against each other).
     pub fn read(path: &Path) -> Result<Part, AppError> {
         let bad = |what: String| AppError::Usage(format!("{}: {what}", path.display()));
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            AppError::io(format!("cannot read the part file {}", path.display()), e)
-        })?;
+        let text = crate::files::read_text(path, MAX_PART_BYTES, "the part file")?;
         let part: Part = serde_json::from_str(&text).map_err(|e| {
             bad(format!(
                 "not a sweep part file (sweep-part-K-of-N.json of `autorotor sweep --shard`): {e}"

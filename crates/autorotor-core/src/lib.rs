@@ -46,6 +46,7 @@ pub mod roots;
 pub mod rotor;
 pub mod schedule;
 pub mod simulate;
+pub mod textfile;
 pub mod trim;
 pub mod units;
 pub mod validation;

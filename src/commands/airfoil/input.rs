@@ -320,8 +320,7 @@ fn load_shipped(
 
 fn load_file(args: &InputArgs, path: &Path, re: &[f64]) -> Result<Parsed, AppError> {
     let source = path.display().to_string();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| AppError::io(format!("cannot read the airfoil file {source}"), e))?;
+    let text = crate::files::read_text(path, crate::files::MAX_AIRFOIL_BYTES, "the airfoil file")?;
     let format = match args.format {
         Some(f) => f,
         None => Format::from_extension(path)

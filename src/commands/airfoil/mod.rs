@@ -174,30 +174,30 @@ pub struct ExtendArgs {
 /// The options of the 360° extension ([`ExtensionOptions`]), in degrees.
 #[derive(Debug, Args)]
 pub struct ExtensionArgs {
-    /// Broadside drag coefficient at 90° [default: 2.0, the 2-D flat plate].
-    #[arg(long, value_name = "CD", value_parser = parse_positive)]
+    /// Broadside drag coefficient at 90°, 0.5…3 [default: 2.0, the 2-D flat plate].
+    #[arg(long, value_name = "CD", value_parser = parse_cd_max)]
     pub cd_max: Option<f64>,
     /// The data cover 0°…α_max of a symmetric section: mirror them first.
     #[arg(long)]
     pub symmetric: bool,
-    /// Stall angles NEG:POS in degrees [default: the first cl minimum below 0° and
-    /// maximum above].
-    #[arg(long, value_name = "NEG:POS", value_parser = parse_deg_pair, allow_hyphen_values = true)]
+    /// Stall angles NEG:POS in degrees, -90 ≤ NEG < 0 < POS ≤ 90 [default: the first
+    /// cl minimum below 0° and maximum above].
+    #[arg(long, value_name = "NEG:POS", value_parser = parse_stall_pair, allow_hyphen_values = true)]
     pub stall_deg: Option<(f64, f64)>,
     /// Use only the data with α in LO:HI degrees (e.g. to drop unconverged XFOIL
     /// points, or to re-extend a 360° table from its attached range).
     #[arg(long, value_name = "LO:HI", value_parser = parse_deg_pair, allow_hyphen_values = true)]
     pub attached_range_deg: Option<(f64, f64)>,
     /// Angle by which the stall terms have faded to the flat plate, degrees
-    /// [default: 45; 90 gives classic Viterna–Corrigan].
-    #[arg(long, value_name = "DEG", value_parser = parse_positive)]
+    /// (0…90] [default: 45; 90 gives classic Viterna–Corrigan].
+    #[arg(long, value_name = "DEG", value_parser = parse_flat_plate_deg)]
     pub flat_plate_deg: Option<f64>,
-    /// Width of the smooth blend from the data into the model after stall, degrees
-    /// [default: 5].
-    #[arg(long, value_name = "DEG", value_parser = parse_non_negative)]
+    /// Width of the smooth blend from the data into the model after stall, degrees,
+    /// 0…30 [default: 5].
+    #[arg(long, value_name = "DEG", value_parser = parse_blend_deg)]
     pub blend_deg: Option<f64>,
     /// Angle step of the model outside the data, degrees [default: 1; 0.06…10].
-    #[arg(long, value_name = "DEG", value_parser = parse_positive)]
+    #[arg(long, value_name = "DEG", value_parser = parse_step_deg)]
     pub step_deg: Option<f64>,
 }
 
@@ -304,6 +304,11 @@ pub fn write_out(out: &Path, text: &str) -> Result<PathBuf, AppError> {
 /// Refuse to write `out` when it is the input file (`what` names the output,
 /// e.g. "--out" or "the CSV beside the plot").
 pub fn refuse_overwrite(input: &InputArgs, out: &Path, what: &str) -> Result<(), AppError> {
+    // A symbolic link, device, FIFO or directory at `out` is never replaced.
+    crate::files::check_target(out).map_err(|e| match e {
+        AppError::Usage(m) => AppError::Usage(format!("{what}: {m}")),
+        other => other,
+    })?;
     let same = match (
         std::fs::canonicalize(&input.input),
         std::fs::canonicalize(out),
@@ -367,22 +372,74 @@ fn parse_mach(s: &str) -> Result<f64, String> {
     }
 }
 
-fn parse_positive(s: &str) -> Result<f64, String> {
+/// A number within `lo..=hi` (`lo` excluded when `open_lo`), or the message
+/// naming what it is, its unit and the range.
+fn in_range(s: &str, what: &str, lo: f64, open_lo: bool, hi: f64) -> Result<f64, String> {
     let v = number(s)?;
-    if v > 0.0 {
+    let above = if open_lo { v > lo } else { v >= lo };
+    if above && v <= hi {
         Ok(v)
+    } else if open_lo {
+        Err(format!("{what} must be > {lo} and ≤ {hi} (got {s})"))
     } else {
-        Err(format!("expected a number > 0 (got {s})"))
+        Err(format!("{what} must be {lo} to {hi} (got {s})"))
     }
 }
 
-fn parse_non_negative(s: &str) -> Result<f64, String> {
-    let v = number(s)?;
-    if v >= 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("expected a number ≥ 0 (got {s})"))
+/// `--cd-max`: the broadside drag coefficient at 90°.
+fn parse_cd_max(s: &str) -> Result<f64, String> {
+    in_range(
+        s,
+        "the broadside drag coefficient cd_max (dimensionless; a 2-D flat plate has 2.0, \
+         finite plates about 1.2)",
+        0.5,
+        false,
+        3.0,
+    )
+}
+
+/// `--blend-deg`: the width of the blend after stall.
+fn parse_blend_deg(s: &str) -> Result<f64, String> {
+    in_range(
+        s,
+        "the blend width after stall, in degrees,",
+        0.0,
+        false,
+        30.0,
+    )
+}
+
+/// `--flat-plate-deg`: where the stall terms have faded to the flat plate.
+fn parse_flat_plate_deg(s: &str) -> Result<f64, String> {
+    in_range(
+        s,
+        "the angle by which the stall terms fade to the flat plate, in degrees,",
+        0.0,
+        true,
+        90.0,
+    )
+}
+
+/// `--step-deg`: the model's angle step outside the data.
+fn parse_step_deg(s: &str) -> Result<f64, String> {
+    in_range(
+        s,
+        "the angle step outside the data, in degrees,",
+        0.06,
+        false,
+        10.0,
+    )
+}
+
+/// `--stall-deg NEG:POS`: a negative and a positive stall angle within ±90°.
+fn parse_stall_pair(s: &str) -> Result<(f64, f64), String> {
+    let (a, b) = parse_deg_pair(s)?;
+    if a >= 0.0 || b <= 0.0 || a < -90.0 || b > 90.0 {
+        return Err(format!(
+            "the stall angles NEG:POS, in degrees, must be -90 ≤ NEG < 0 < POS ≤ 90 (got {s})"
+        ));
     }
+    Ok((a, b))
 }
 
 /// `A:B` in degrees with A < B, both within -180…180.
@@ -430,6 +487,21 @@ mod tests {
         assert!(parse_re("0").is_err());
         assert!(parse_re("nan").is_err());
         assert_eq!(parse_re("1e6"), Ok(1e6));
+        // Each extension option within its physical range, with the unit.
+        assert_eq!(parse_cd_max("1.8"), Ok(1.8));
+        let e = parse_cd_max("5000").unwrap_err();
+        assert!(e.contains("dimensionless") && e.contains("0.5 to 3"), "{e}");
+        let e = parse_blend_deg("1e308").unwrap_err();
+        assert!(e.contains("degrees") && e.contains("0 to 30"), "{e}");
+        assert_eq!(parse_blend_deg("0"), Ok(0.0));
+        assert!(parse_flat_plate_deg("0").is_err());
+        assert_eq!(parse_flat_plate_deg("90"), Ok(90.0));
+        assert!(parse_flat_plate_deg("91").is_err());
+        assert!(parse_step_deg("0.01").is_err());
+        assert!(parse_step_deg("11").is_err());
+        assert_eq!(parse_stall_pair("-12:12"), Ok((-12.0, 12.0)));
+        assert!(parse_stall_pair("5:12").is_err());
+        assert!(parse_stall_pair("-120:12").is_err());
         let o = ExtensionArgs {
             cd_max: Some(1.8),
             symmetric: true,

@@ -168,18 +168,20 @@ impl Resolver<'_> {
                     let path_key = format!("{entry}.path");
                     let joined = self.base_dir.join(path);
                     if !joined.is_file() {
+                        let shown = std::path::absolute(&joined)
+                            .unwrap_or_else(|_| joined.clone())
+                            .display()
+                            .to_string();
+                        // A directory or a device is not "not found".
+                        let (what, label) = match autorotor_core::textfile::not_regular(&joined) {
+                            Some(kind) => (
+                                format!("the airfoil file {shown} {kind}"),
+                                "not a regular file",
+                            ),
+                            None => (format!("airfoil file not found: {shown}"), "no such file"),
+                        };
                         return Err(self
-                            .invalid(
-                                &path_key,
-                                &[&entry],
-                                format!(
-                                    "airfoil file not found: {}",
-                                    std::path::absolute(&joined)
-                                        .unwrap_or_else(|_| joined.clone())
-                                        .display()
-                                ),
-                                "no such file".into(),
-                            )
+                            .invalid(&path_key, &[&entry], what, label.into())
                             .add_help(format!(
                                 "relative paths are taken from the config file's directory ({})",
                                 self.base_dir.display()

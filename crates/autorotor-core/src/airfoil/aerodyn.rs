@@ -212,6 +212,7 @@ pub fn parse_aerodyn(text: &str, source_name: &str) -> Result<AeroDynAirfoil, Ai
             cm: Vec::with_capacity(cap),
         };
         let mut prev_deg = f64::NEG_INFINITY;
+        let mut row_columns: Option<(usize, usize)> = None;
         for k in 1..=num_alf {
             let expected =
                 format!("row {k} of NumAlf = {num_alf} of table {t} (alpha, Cl, Cd[, Cm])");
@@ -221,7 +222,9 @@ pub fn parse_aerodyn(text: &str, source_name: &str) -> Result<AeroDynAirfoil, Ai
                     format!("unexpected end of file: expected {expected}"),
                 ));
             };
-            let tokens: Vec<&str> = line
+            // A trailing `! comment` is not data.
+            let data = line.split('!').next().unwrap_or("");
+            let tokens: Vec<&str> = data
                 .split(|c: char| c.is_whitespace() || c == ',')
                 .filter(|s| !s.is_empty())
                 .collect();
@@ -230,6 +233,23 @@ pub fn parse_aerodyn(text: &str, source_name: &str) -> Result<AeroDynAirfoil, Ai
                     no,
                     format!("expected {expected}, found '{line}' (is NumAlf = {num_alf} right?)"),
                 ));
+            }
+            // Every row of a table has the columns of its first row: a
+            // missing value would shift the ones after it (Cd read as Cl).
+            match row_columns {
+                None => row_columns = Some((tokens.len(), no)),
+                Some((n, first)) if n != tokens.len() => {
+                    return Err(err(
+                        no,
+                        format!(
+                            "expected {n} values (alpha, Cl, Cd[, Cm, …]) as on line {first}, \
+                             the first row of table {t}, found {} in '{line}'; every row of a \
+                             table has the same columns",
+                            tokens.len()
+                        ),
+                    ));
+                }
+                Some(_) => {}
             }
             let mut v = [0.0f64; 4];
             let n_used = tokens.len().min(4);
@@ -240,6 +260,9 @@ pub fn parse_aerodyn(text: &str, source_name: &str) -> Result<AeroDynAirfoil, Ai
                         format!("{name}: '{}' is not a number (in {expected})", tokens[i]),
                     )
                 })?;
+            }
+            if let Some(m) = super::alpha_out_of_range(v[0]) {
+                return Err(err(no, format!("alpha: {m}")));
             }
             if v[0] <= prev_deg {
                 return Err(err(
@@ -284,7 +307,7 @@ pub fn parse_aerodyn(text: &str, source_name: &str) -> Result<AeroDynAirfoil, Ai
 /// Reads and parses an AeroDyn airfoil file; errors name the path.
 pub fn load_aerodyn(path: &Path) -> Result<AeroDynAirfoil, AirfoilError> {
     let source_name = path.display().to_string();
-    match std::fs::read_to_string(path) {
+    match super::read_text(path) {
         Ok(text) => parse_aerodyn(&text, &source_name),
         Err(e) => Err(AirfoilError::Invalid {
             source_name,
@@ -459,14 +482,25 @@ mod tests {
                 "expected a `value Key` line of table 2",
             ),
             (
-                with(row3, "  -10.0   -0.9  abc   0.0"),
+                with(row3, "  -10.0   -0.9  abc   0.0  0.0"),
                 row3,
                 "Cd: 'abc' is not a number",
             ),
             (
-                with(row3, "  -170.0   -0.7  0.1   0.0"),
+                with(row3, "  -170.0   -0.7  0.1   0.0  0.0"),
                 row3,
                 "does not increase",
+            ),
+            (
+                // Cl missing: would read Cd as Cl.
+                with(row3, "  -10.0   0.0135  0.0  -2.0"),
+                row3,
+                "expected 5 values (alpha, Cl, Cd[, Cm, …]) as on line 34",
+            ),
+            (
+                with(row3, "  -1e16   -0.9  0.01  0.0  0.0"),
+                row3,
+                "alpha: α = -10000000000000000° is outside −180° … 180°",
             ),
             (
                 with(row3, "  -10.0   -0.9"),
@@ -474,7 +508,7 @@ mod tests {
                 "expected row 3 of NumAlf = 9 of table 1",
             ),
             (
-                with(row3, "  -10.0   -0.9  -0.02  0.0"),
+                with(row3, "  -10.0   -0.9  -0.02  0.0  0.0"),
                 row3,
                 "Cd must be ≥ 0",
             ),

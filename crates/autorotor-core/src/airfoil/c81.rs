@@ -262,6 +262,9 @@ fn read_block(
             done += count;
         }
         let alpha = row[0];
+        if let Some(m) = super::alpha_out_of_range(alpha) {
+            return Err(r.err(no, format!("{name} row {}: {m}", i + 1)));
+        }
         if let Some(&prev) = alpha_deg.last() {
             if alpha <= prev {
                 return Err(r.err(
@@ -383,7 +386,7 @@ pub fn parse_c81(text: &str, source_name: &str) -> Result<C81Airfoil, AirfoilErr
 /// Reads and parses a C81 file; errors name the path.
 pub fn load_c81(path: &Path) -> Result<C81Airfoil, AirfoilError> {
     let source_name = path.display().to_string();
-    match std::fs::read_to_string(path) {
+    match super::read_text(path) {
         Ok(text) => parse_c81(&text, &source_name),
         Err(e) => Err(AirfoilError::Invalid {
             source_name,
@@ -726,6 +729,11 @@ mod tests {
                 "expected a CL value in columns 15-21, found the end",
             ),
             (with(5, "   -7.0-0.4400-0.4800"), 5, "does not increase"),
+            (
+                with(3, "  -1e16 0.0000 0.0000"),
+                3,
+                "CL row 1: α = -10000000000000000° is outside −180° … 180°",
+            ),
             (
                 with(2, "    1.0 0.0000 0.5000"),
                 2,

@@ -241,6 +241,9 @@ pub fn parse_polars(
             continue; // unreachable: a group was just ensured
         };
         let alpha_deg = get(Column::AlphaDeg);
+        if let Some(m) = super::alpha_out_of_range(alpha_deg) {
+            return Err(parse_err(line_no, format!("column 'alpha_deg': {m}")));
+        }
         let alpha_rad = alpha_deg.to_radians();
         if let Some(&prev_rad) = group.polar.alpha_rad.last() {
             if alpha_rad <= prev_rad {
@@ -277,7 +280,7 @@ pub fn parse_polars(
 /// Reads and parses a polar CSV file (see [`parse_polars`]); errors name the path.
 pub fn load_polars(path: &Path, reynolds: Option<f64>) -> Result<Vec<PolarAtRe>, AirfoilError> {
     let source_name = path.display().to_string();
-    match std::fs::read_to_string(path) {
+    match super::read_text(path) {
         Ok(text) => parse_polars(&text, &source_name, reynolds),
         Err(e) => Err(AirfoilError::Invalid {
             source_name,
@@ -447,6 +450,16 @@ mod tests {
                 "column 'cl': '' is not a number",
             ),
             ("alpha_deg,cl,cd\n0,inf,0.1\n", 2, "not a finite number"),
+            (
+                "alpha_deg,cl,cd\n-1e25,0,0.01\n0,0,0.01\n",
+                2,
+                "α = -10000000000000000000000000° is outside −180° … 180°",
+            ),
+            (
+                "alpha_deg,cl,cd\n0,0,0.01\n180.5,0,0.01\n",
+                3,
+                "outside −180° … 180°",
+            ),
             ("alpha_deg,cl,cd\n0,0,0.1\n3,0,-0.1\n", 3, "must be ≥ 0"),
             (
                 "alpha_deg,cl,cd\n0,0,0.1\n3,0,0.1\n3,0,0.1\n",

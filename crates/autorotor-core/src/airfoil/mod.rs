@@ -31,6 +31,33 @@ pub use parametric::ParametricAirfoil;
 pub use shipped::Surface;
 pub use table::{AirfoilTable, PolarAtRe};
 
+/// The largest airfoil file read (16 MiB): a dense 360° table at 0.1° steps
+/// and a dozen Reynolds numbers is under 1 MiB, so this leaves room for any
+/// real polar while keeping a mistaken path (a log, an image, `/dev/zero`)
+/// from taking unbounded memory and time.
+pub const MAX_FILE_BYTES: u64 = 16 * crate::textfile::MIB;
+
+/// The largest |α| (degrees) a polar file may give: the tables cover one
+/// turn, −180° to 180°; anything beyond is a typo or a unit mix-up (radians
+/// are not degrees, but 1e16° is neither).
+pub const MAX_ALPHA_DEG: f64 = 180.0;
+
+/// Read an airfoil file (capped at [`MAX_FILE_BYTES`], regular files only).
+pub fn read_text(path: &std::path::Path) -> std::io::Result<String> {
+    crate::textfile::read_capped(path, MAX_FILE_BYTES)
+}
+
+/// `None` when `alpha_deg` is within ±[`MAX_ALPHA_DEG`]; else the message
+/// for the row that gives it.
+pub fn alpha_out_of_range(alpha_deg: f64) -> Option<String> {
+    (alpha_deg.abs() > MAX_ALPHA_DEG).then(|| {
+        format!(
+            "α = {alpha_deg}° is outside −180° … 180° (the angle of attack in degrees; \
+             a polar covers at most one turn)"
+        )
+    })
+}
+
 /// Section coefficients at one angle of attack and Reynolds number.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Coefficients {

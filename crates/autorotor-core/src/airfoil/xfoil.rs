@@ -184,12 +184,7 @@ pub fn parse_xfoil(text: &str, source_name: &str) -> Result<XfoilPolar, AirfoilE
         ));
     };
     let i_cm = col("cm");
-    let needed = [Some(i_alpha), Some(i_cl), Some(i_cd), i_cm]
-        .into_iter()
-        .flatten()
-        .max()
-        .unwrap_or(0)
-        + 1;
+    let needed = names.len();
 
     // (α deg, cl, cd, cm, line)
     let mut rows: Vec<(f64, f64, f64, f64, usize)> = Vec::new();
@@ -201,12 +196,15 @@ pub fn parse_xfoil(text: &str, source_name: &str) -> Result<XfoilPolar, AirfoilE
             continue;
         }
         let tokens: Vec<&str> = trimmed.split_whitespace().collect();
-        if tokens.len() < needed {
+        // One number per header column: a missing value would shift the
+        // columns after it (CD read as CL).
+        if tokens.len() != needed {
             return Err(err(
                 no,
                 format!(
-                    "expected at least {needed} numbers ({}), found {}",
-                    names[..needed].join(" "),
+                    "expected {needed} numbers, one per column of the header on line \
+                     {header_line} ({}), found {}",
+                    names.join(" "),
                     tokens.len()
                 ),
             ));
@@ -221,6 +219,9 @@ pub fn parse_xfoil(text: &str, source_name: &str) -> Result<XfoilPolar, AirfoilE
             }
         };
         let alpha = num(i_alpha)?;
+        if let Some(m) = super::alpha_out_of_range(alpha) {
+            return Err(err(no, format!("column 'alpha': {m}")));
+        }
         let cd = num(i_cd)?;
         if cd < 0.0 {
             return Err(err(
@@ -290,7 +291,7 @@ pub fn parse_xfoil(text: &str, source_name: &str) -> Result<XfoilPolar, AirfoilE
 /// Reads and parses an XFOIL polar file; errors name the path.
 pub fn load_xfoil(path: &Path) -> Result<XfoilPolar, AirfoilError> {
     let source_name = path.display().to_string();
-    match std::fs::read_to_string(path) {
+    match super::read_text(path) {
         Ok(text) => parse_xfoil(&text, &source_name),
         Err(e) => Err(AirfoilError::Invalid {
             source_name,
@@ -376,12 +377,30 @@ mod tests {
             (
                 with(header_line + 3, "   2.000   0.2150   0.00594"),
                 header_line + 3,
-                "expected at least 5 numbers (alpha cl cd cdp cm), found 3",
+                "expected 7 numbers, one per column of the header on line 11 \
+                 (alpha cl cd cdp cm top_xtr bot_xtr), found 3",
+            ),
+            (
+                // CL missing: would read CD as CL.
+                with(
+                    header_line + 3,
+                    "   2.000   0.00584   0.00204   0.0028   0.4722   0.8661",
+                ),
+                header_line + 3,
+                "expected 7 numbers, one per column",
             ),
             (
                 with(
                     header_line + 3,
-                    "   2.000   0.2150   x.00594   0.00100   0.0010",
+                    "   1e16   0.2147   0.00584   0.00204   0.0028   0.4722   0.8661",
+                ),
+                header_line + 3,
+                "α = 10000000000000000° is outside −180° … 180°",
+            ),
+            (
+                with(
+                    header_line + 3,
+                    "   2.000   0.2150   x.00594   0.00100   0.0010   0.5   0.5",
                 ),
                 header_line + 3,
                 "column 'cd': 'x.00594' is not a number",
@@ -389,7 +408,7 @@ mod tests {
             (
                 with(
                     header_line + 3,
-                    "   2.000   0.2150  -0.00594   0.00100   0.0010",
+                    "   2.000   0.2150  -0.00594   0.00100   0.0010   0.5   0.5",
                 ),
                 header_line + 3,
                 "must be ≥ 0",
@@ -397,7 +416,7 @@ mod tests {
             (
                 with(
                     header_line + 4,
-                    "   1.000   0.2150   0.00594   0.00100   0.0010",
+                    "   1.000   0.2150   0.00594   0.00100   0.0010   0.5   0.5",
                 ),
                 header_line + 4,
                 "appears on lines",
