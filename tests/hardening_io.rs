@@ -40,6 +40,27 @@ fn autorotor(args: &[&str]) -> Output {
         .expect("the autorotor binary runs")
 }
 
+/// As [`autorotor`], but killed after `secs` (a binary that reads without
+/// bound, as `simulate /dev/zero` once did, must not hang the test).
+fn autorotor_within(args: &[&str], secs: u64) -> Output {
+    let mut child = Command::new(BIN)
+        .args(args)
+        .env("NO_COLOR", "1")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the autorotor binary runs");
+    let start = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed() > Duration::from_secs(secs) {
+            let _ = child.kill();
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    child.wait_with_output().unwrap()
+}
+
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
@@ -276,6 +297,13 @@ fn special_files_at_output_paths_are_never_replaced() {
         );
         no_temporaries(&out);
     }
+    // The steady commands refuse before computing.
+    let out = d.join("out-trim");
+    fs::create_dir(&out).unwrap();
+    mkfifo(&out.join("trim.json"));
+    let o = autorotor(&["trim", s(&config), "--out", s(&out)]);
+    assert_input_error(&o, &["trim.json", "is not a regular file"]);
+    assert!(is_fifo(&out.join("trim.json")));
     assert_eq!(fs::read_to_string(&target).unwrap(), "keep me\n");
 }
 
@@ -478,7 +506,7 @@ fn inputs_must_be_regular_files_within_the_size_caps() {
     let start = Instant::now();
     // /dev/zero once grew without bound.
     assert_input_error(
-        &autorotor(&["simulate", "/dev/zero", "--out", s(&out)]),
+        &autorotor_within(&["simulate", "/dev/zero", "--out", s(&out)], 10),
         &["/dev/zero", "is not a regular file"],
     );
     assert_input_error(

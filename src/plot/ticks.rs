@@ -39,10 +39,12 @@ impl Ticks {
             |s: f64| s > 0.0 && s.is_finite() && lo.is_finite() && hi.is_finite() && lo <= hi;
         // The number of multiples of `s` in [lo, hi], in f64 (no integer overflow).
         let span_of = |s: f64| (hi / s + 1e-9).floor() - (lo / s - 1e-9).ceil();
+        // `n <= max`, false for NaN.
+        let within = |n: f64, max: f64| n.partial_cmp(&max).is_some_and(|o| o.is_le());
         let mut step = step;
         let mut subdivisions = subdivisions;
         if usable(step) {
-            while usable(step * 10.0) && !(span_of(step) <= MAX_MAJOR_TICKS) {
+            while usable(step * 10.0) && !within(span_of(step), MAX_MAJOR_TICKS) {
                 step *= 10.0;
                 subdivisions = 1;
             }
@@ -53,10 +55,7 @@ impl Ticks {
             }
             let first = (lo / step - 1e-9).ceil();
             let intervals = span_of(step);
-            if !(intervals <= max) {
-                return Vec::new();
-            }
-            if intervals < 0.0 {
+            if !(within(intervals, max) && intervals >= 0.0) {
                 return Vec::new();
             }
             (0..=intervals as usize)
