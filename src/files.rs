@@ -166,10 +166,24 @@ impl Staged {
         &self.path
     }
 
-    /// Create the temporary (replacing a stale one of the same name).
+    /// Create the temporary, new (a stale entry of that name, left by a
+    /// killed process of the same id, is removed first; a link planted there
+    /// is never followed).
     pub fn create(&self) -> Result<File, AppError> {
-        File::create(&self.tmp)
+        let _ = std::fs::remove_file(&self.tmp);
+        std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&self.tmp)
             .map_err(|e| AppError::io(format!("cannot create {}", self.path.display()), e))
+    }
+
+    /// Write the whole of `text` to the temporary.
+    fn write_all(&self, text: &str) -> Result<(), AppError> {
+        use std::io::Write as _;
+        self.create()?
+            .write_all(text.as_bytes())
+            .map_err(|e| AppError::io(format!("cannot write {}", self.path.display()), e))
     }
 
     /// Rename the temporary onto the final name.
@@ -202,8 +216,7 @@ impl Drop for Staged {
 /// Write `text` to `dir/name` whole (temporary, then rename); returns the path.
 pub fn write(dir: &Path, name: &str, text: &str) -> Result<PathBuf, AppError> {
     let staged = Staged::new(dir, name, "")?;
-    std::fs::write(&staged.tmp, text)
-        .map_err(|e| AppError::io(format!("cannot write {}", staged.path.display()), e))?;
+    staged.write_all(text)?;
     staged.commit()
 }
 
@@ -235,8 +248,7 @@ impl Outputs {
     /// Write `text` to `dir/name` as part of the set.
     pub fn write(&mut self, dir: &Path, name: &str, text: &str) -> Result<PathBuf, AppError> {
         let staged = Staged::new(dir, name, "")?;
-        std::fs::write(&staged.tmp, text)
-            .map_err(|e| AppError::io(format!("cannot write {}", staged.path.display()), e))?;
+        staged.write_all(text)?;
         self.commit(staged)
     }
 

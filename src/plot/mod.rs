@@ -284,6 +284,9 @@ pub fn save(fig: &Figure, path: &Path) -> Result<PathBuf, AppError> {
             let small = downsample(&big, (w, h), s);
             // The encoder picks the format from the extension: keep `.png` last.
             let staged = crate::files::Staged::new(&dir, &name, ".png")?;
+            // Made new here (never a link planted at the name); the encoder
+            // then writes into it.
+            drop(staged.create()?);
             {
                 let mut backend = BitMapBackend::new(staged.tmp_path(), (w, h));
                 backend
