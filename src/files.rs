@@ -223,15 +223,19 @@ pub fn write(dir: &Path, name: &str, text: &str) -> Result<PathBuf, AppError> {
 /// A set of output files that only makes sense whole (`simulate`'s
 /// `history.csv`, `azimuth.csv` and `summary.json`): each is committed as it
 /// is finished, but stays registered for removal on an interrupt until
-/// [`Outputs::finish`], so an interrupted run leaves none of them.
+/// [`Outputs::finish`], so an interrupted run leaves none of them; dropped
+/// unfinished (an error while writing the set), the committed files are
+/// removed too.
 pub struct Outputs {
     committed: Vec<PathBuf>,
+    finished: bool,
 }
 
 impl Outputs {
     pub fn new() -> Outputs {
         Outputs {
             committed: Vec::new(),
+            finished: false,
         }
     }
 
@@ -253,8 +257,17 @@ impl Outputs {
     }
 
     /// The set is whole: an interrupt no longer removes it.
-    pub fn finish(self) {
+    pub fn finish(mut self) {
+        self.finished = true;
+    }
+}
+
+impl Drop for Outputs {
+    fn drop(&mut self) {
         for p in &self.committed {
+            if !self.finished {
+                let _ = std::fs::remove_file(p);
+            }
             unregister(p);
         }
     }
@@ -319,6 +332,18 @@ mod tests {
             std::fs::write(s.tmp_path(), "partial").unwrap();
         }
         assert!(!d.join("b.txt").exists());
+        // A set dropped unfinished is removed whole; a finished one stays.
+        {
+            let mut set = Outputs::new();
+            set.write(d, "c.txt", "c").unwrap();
+            assert!(d.join("c.txt").is_file());
+        }
+        assert!(!d.join("c.txt").exists());
+        let mut set = Outputs::new();
+        set.write(d, "c.txt", "c").unwrap();
+        set.finish();
+        assert!(d.join("c.txt").is_file());
+        std::fs::remove_file(d.join("c.txt")).unwrap();
         assert_eq!(std::fs::read_dir(d).unwrap().count(), 3);
         assert!(!pending().iter().any(|p| p.starts_with(d)));
     }
