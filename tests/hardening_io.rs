@@ -165,7 +165,7 @@ fn angles_beyond_180_deg_are_refused_not_a_panic() {
     let pol = write(d, "far.pol", &bad);
     assert_input_error(
         &autorotor(&["airfoil", "show", s(&pol)]),
-        &["far.pol", "line 14", "α = 10000000000000000° is outside"],
+        &["far.pol", "line 14", "α = 1e16° is outside"],
     );
 }
 

@@ -500,7 +500,7 @@ mod tests {
             (
                 with(row3, "  -1e16   -0.9  0.01  0.0  0.0"),
                 row3,
-                "alpha: α = -10000000000000000° is outside −180° … 180°",
+                "alpha: α = -1e16° is outside −180° … 180°",
             ),
             (
                 with(row3, "  -10.0   -0.9"),

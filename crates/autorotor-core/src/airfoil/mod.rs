@@ -51,8 +51,14 @@ pub fn read_text(path: &std::path::Path) -> std::io::Result<String> {
 /// for the row that gives it.
 pub fn alpha_out_of_range(alpha_deg: f64) -> Option<String> {
     (alpha_deg.abs() > MAX_ALPHA_DEG).then(|| {
+        // A huge value as written in scientific notation, not its 26 digits.
+        let shown = if alpha_deg.abs() < 1e6 {
+            format!("{alpha_deg}")
+        } else {
+            format!("{alpha_deg:e}")
+        };
         format!(
-            "α = {alpha_deg}° is outside −180° … 180° (the angle of attack in degrees; \
+            "α = {shown}° is outside −180° … 180° (the angle of attack in degrees; \
              a polar covers at most one turn)"
         )
     })
