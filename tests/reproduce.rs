@@ -155,7 +155,7 @@ fn cli_reproduce_writes_every_file_of_the_report() {
     assert!(report.contains("## Against flight data"), "{report}");
     let pca2 = fs::read_to_string(dir.join("pca2_tr475.csv")).unwrap();
     assert!(
-        pca2.starts_with("run,role,airspeed_m_s,alpha_deg,"),
+        pca2.starts_with("run,role,airspeed_m_s,shaft_angle_deg,"),
         "{pca2}"
     );
     assert_eq!(pca2.lines().count(), 11, "{pca2}");

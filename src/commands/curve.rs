@@ -15,7 +15,7 @@ use crate::config::resolve::SHAFT_ANGLE_LIMIT_DEG;
 use crate::config::{self, Purpose, Resolved};
 use crate::error::AppError;
 use crate::files;
-use crate::format::{csv_num, json_pretty, significant as sig};
+use crate::format::{csv_num, json_pretty, significant as sig, user_units};
 use crate::steady::curve::CurveAnalysis;
 use crate::steady::summary::{rpm_of, EquilibriumJson, ReleaseJson};
 use crate::steady::{self, SteadyInputs, SteadySetup};
@@ -316,7 +316,8 @@ fn min_shaft_angle(
              range (exit code 1)",
         ));
     };
-    let angle_deg = rad_to_deg(found.shaft_angle_rad);
+    // In degrees as the search's grid has it (3.0625, not 3.0625000000000004).
+    let angle_deg = user_units(found.shaft_angle_rad, rad_to_deg, deg_to_rad);
     let eq = EquilibriumJson::new(&found.equilibrium, &setup.model)
         .map_err(|m| unsolved(m, CURVE_HELP))?;
     let inputs = SteadyInputs::of(res);

@@ -134,7 +134,10 @@ pub fn section(c: &Comparison, plot: &Plot) -> (Vec<Block>, String) {
             opt(p.and_then(|p| p.lift_to_drag), 2),
             note(r),
         ]);
+        // Measured angles in the degrees the report gives; differences
+        // without the noise of the subtraction.
         let num = |v: Option<f64>| v.map_or_else(String::new, csv_num);
+        let derived = crate::format::derived;
         csv_rows.push(vec![
             g.run.to_string(),
             match r.role {
@@ -152,19 +155,19 @@ pub fn section(c: &Comparison, plot: &Plot) -> (Vec<Block>, String) {
             num(p.map(|p| p.mu)),
             num(Some(rad_s_to_rpm(g.rotor_speed_rad_s))),
             num(model_rpm),
-            num(r.rotor_speed_error_percent()),
+            num(r.rotor_speed_error_percent().map(derived)),
             num(Some(g.c_l)),
             num(p.map(|p| p.c_l)),
-            num(r.c_l_error_percent()),
-            num(Some(deg(g.a0_rad))),
+            num(r.c_l_error_percent().map(derived)),
+            num(Some(super::degrees(g.a0_rad))),
             num(p.map(|p| deg(p.a0_rad))),
-            num(err.map(|e| e[0])),
-            num(Some(deg(g.a1_rad))),
+            num(err.map(|e| derived(e[0]))),
+            num(Some(super::degrees(g.a1_rad))),
             num(p.map(|p| deg(p.a1_rad))),
-            num(err.map(|e| e[1])),
-            num(Some(deg(g.b1_rad))),
+            num(err.map(|e| derived(e[1]))),
+            num(Some(super::degrees(g.b1_rad))),
             num(p.map(|p| deg(p.b1_rad))),
-            num(err.map(|e| e[2])),
+            num(err.map(|e| derived(e[2]))),
             num(p.and_then(|p| p.lift_to_drag)),
             crate::format::csv_text(&note(r)),
         ]);
