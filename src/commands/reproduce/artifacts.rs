@@ -43,11 +43,13 @@ impl Plot {
             "{}: a column per series",
             self.stem
         );
-        let (series, columns): (Vec<&Vec<(f64, f64)>>, Vec<&String>) = all
+        let kept: Vec<(&Vec<(f64, f64)>, &String)> = all
             .into_iter()
             .zip(&self.columns)
             .filter(|(_, c)| !c.is_empty())
-            .unzip();
+            .collect();
+        let series: Vec<&Vec<(f64, f64)>> = kept.iter().map(|(s, _)| *s).collect();
+        let columns: Vec<&String> = kept.iter().map(|(_, c)| *c).collect();
         let mut xs: Vec<f64> = series
             .iter()
             .flat_map(|s| s.iter().filter(|p| p.1.is_finite()).map(|p| p.0))
