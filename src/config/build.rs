@@ -7,7 +7,7 @@ use std::path::Path;
 
 use autorotor_core::aero::{AeroModel, Kinematics as CoreKinematics};
 use autorotor_core::airfoil::{
-    csv, shipped, AirfoilError, AirfoilTable, ParametricAirfoil, Section, Surface,
+    io, shipped, AirfoilError, AirfoilTable, ParametricAirfoil, Section, Surface,
 };
 use autorotor_core::atmosphere::Atmosphere;
 use autorotor_core::dynamics::{
@@ -381,8 +381,9 @@ fn load_table(
     let mut names = Vec::new();
     for (i, f) in files.iter().enumerate() {
         let key = format!("airfoil.files[{i}].path");
-        match csv::load_polars(&f.path, f.re) {
-            Ok(p) => polars.extend(p),
+        // Any format the `airfoil` commands read, by extension or content.
+        match io::read_file(&f.path, f.re) {
+            Ok(d) => polars.extend(d.polars),
             Err(e) => return Err(airfoil_error(&e, &key, &f.path, src)),
         }
         names.push(f.path.file_stem().map_or_else(
@@ -417,17 +418,24 @@ fn load_table(
 /// config key that names the file.
 fn airfoil_error(e: &AirfoilError, key: &str, path: &Path, src: &ConfigSource) -> ConfigError {
     let config_span = src.value_span(key).or(Some(0..0));
-    let help = "polar CSV format: a header row alpha_deg, cl, cd[, cm][, re], then one row of \
-                numbers per angle, α strictly increasing; `#` starts a comment line";
+    let text = crate::files::read_text(path, crate::files::MAX_AIRFOIL_BYTES, "").ok();
+    let help = match text.as_deref().and_then(|t| io::Format::detect(path, t)) {
+        Some(format) => format.help().to_string(),
+        None => format!(
+            "an airfoil file in one of the formats {} (by extension: {})",
+            io::Format::NAMES.join(", "),
+            io::Format::EXTENSIONS
+        ),
+    };
     if let AirfoilError::Parse { line, message, .. } = e {
-        if let Ok(text) = crate::files::read_text(path, crate::files::MAX_AIRFOIL_BYTES, "") {
+        if let Some(text) = text {
             let span = crate::source::line_span(&text, *line);
             let name = path.display().to_string();
             return ConfigError {
                 message: format!("{key}: {name}: line {line}: {message}"),
                 label: message.clone(),
                 span: Some(span),
-                source: Some(Box::new(NamedSource::new(name, text).with_language("CSV"))),
+                source: Some(Box::new(NamedSource::new(name, text))),
                 help: Some(format!("{help} (the file is named by {key})")),
             };
         }

@@ -6,91 +6,14 @@
 
 use std::path::Path;
 
+pub use autorotor_core::airfoil::io::Format;
 use autorotor_core::airfoil::{
-    aerodyn, c81, csv, extend::covers_360, shipped, xfoil, AirfoilError, AirfoilTable, PolarAtRe,
-    Surface,
+    extend::covers_360, io, shipped, AirfoilError, AirfoilTable, PolarAtRe, Surface,
 };
-use clap::ValueEnum;
 use miette::NamedSource;
 
 use super::{fmt_re, InputArgs};
 use crate::error::{AppError, ConfigError};
-
-/// The airfoil file formats read.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Format {
-    /// autorotor's CSV: `alpha_deg, cl, cd[, cm][, re]`, `#` comment lines.
-    Csv,
-    /// C81 fixed-width tables (CL, CD, CM blocks over Mach numbers).
-    C81,
-    /// XFOIL (or XFLR5) polar save file: one attached-flow polar.
-    Xfoil,
-    /// OpenFAST AeroDyn v15 airfoil file: one table per Reynolds number.
-    Aerodyn,
-}
-
-impl Format {
-    pub fn name(self) -> &'static str {
-        match self {
-            Format::Csv => "csv",
-            Format::C81 => "c81",
-            Format::Xfoil => "xfoil",
-            Format::Aerodyn => "aerodyn",
-        }
-    }
-
-    /// From a file extension (case-insensitive).
-    fn from_extension(path: &Path) -> Option<Format> {
-        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
-        match ext.as_str() {
-            "csv" => Some(Format::Csv),
-            "c81" => Some(Format::C81),
-            "pol" | "polar" | "xfoil" => Some(Format::Xfoil),
-            "dat" | "aerodyn" => Some(Format::Aerodyn),
-            _ => None,
-        }
-    }
-
-    /// A guess from the text, for files with another extension (e.g. XFLR5's `.txt`).
-    fn sniff(text: &str) -> Option<Format> {
-        let first = text
-            .lines()
-            .map(str::trim)
-            .find(|l| !l.is_empty() && !l.starts_with('#'))?;
-        if first.to_ascii_lowercase().contains("alpha_deg") {
-            Some(Format::Csv)
-        } else if text.contains("NumTabs") {
-            Some(Format::Aerodyn)
-        } else if text.contains("polar for:") || text.contains("Reynolds number") {
-            Some(Format::Xfoil)
-        } else {
-            None
-        }
-    }
-
-    /// What the format looks like, for the help line of a parse error.
-    fn help(self) -> &'static str {
-        match self {
-            Format::Csv => {
-                "autorotor CSV: a header row alpha_deg, cl, cd[, cm][, re], then one row of \
-                 numbers per angle, α strictly increasing within one Re; `#` starts a comment \
-                 line"
-            }
-            Format::C81 => {
-                "C81: a 30-character title with six counts (A30,6I2), then the CL, CD and CM \
-                 blocks, each a Mach row and one row per angle, in 7-column fields"
-            }
-            Format::Xfoil => {
-                "XFOIL polar save file: a `Mach = … Re = … Ncrit = …` line, the column header \
-                 `alpha CL CD …`, then one row per angle"
-            }
-            Format::Aerodyn => {
-                "AeroDyn v15 airfoil file: `value Key` lines up to NumTabs, then per table Re \
-                 (millions), …, NumAlf and NumAlf rows `alpha Cl Cd [Cm]`"
-            }
-        }
-    }
-}
 
 /// A section as read, with what is known about where it came from.
 pub struct Loaded {
@@ -158,46 +81,6 @@ fn airfoil_error(e: AirfoilError, source: &str, text: &str, format: Format) -> A
         }
         _ => input_error(e.to_string(), format.help()),
     }
-}
-
-/// Whether the CSV header row has a `re` column.
-fn csv_has_re_column(text: &str) -> bool {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    text.lines()
-        .map(str::trim)
-        .find(|l| !l.is_empty() && !l.starts_with('#'))
-        .is_some_and(|h| h.split(',').any(|c| c.trim().eq_ignore_ascii_case("re")))
-}
-
-/// The leading comment lines (starting with `marker`), without the marker.
-fn leading_comments(text: &str, marker: char) -> Vec<String> {
-    text.strip_prefix('\u{feff}')
-        .unwrap_or(text)
-        .lines()
-        .map(str::trim)
-        .take_while(|l| l.is_empty() || l.starts_with(marker))
-        .filter(|l| !l.is_empty())
-        .map(|l| {
-            let l = l.trim_start_matches(marker).trim();
-            // Banner rules such as "---- AirfoilInfo … ----" keep their words only.
-            l.trim_matches(|c| c == '-' || c == '=').trim().to_string()
-        })
-        .filter(|l| !l.is_empty())
-        .collect()
-}
-
-/// The XFOIL header lines before the column header.
-fn xfoil_header(text: &str) -> Vec<String> {
-    text.lines()
-        .map(str::trim)
-        .take_while(|l| {
-            !l.split_whitespace()
-                .next()
-                .is_some_and(|w| w.eq_ignore_ascii_case("alpha"))
-        })
-        .filter(|l| !l.is_empty())
-        .map(str::to_string)
-        .collect()
 }
 
 /// The shipped names, for messages.
@@ -298,7 +181,7 @@ fn load_shipped(
         }
     };
     let provenance = shipped::provenance_with(name, surface)
-        .map(|p| leading_comments(p, '#'))
+        .map(|p| io::leading_comments(p, '#'))
         .unwrap_or_default();
     let title = shipped::title(name).unwrap_or(name);
     let (label, title) = match surface {
@@ -323,15 +206,16 @@ fn load_file(args: &InputArgs, path: &Path, re: &[f64]) -> Result<Parsed, AppErr
     let text = crate::files::read_text(path, crate::files::MAX_AIRFOIL_BYTES, "the airfoil file")?;
     let format = match args.format {
         Some(f) => f,
-        None => Format::from_extension(path)
-            .or_else(|| Format::sniff(&text))
-            .ok_or_else(|| {
-                input_error(
-                    format!("{source}: cannot tell the airfoil format from the file name"),
-                    "give --format csv|c81|xfoil|aerodyn (by extension: .csv; .c81; .pol, \
-                     .polar, .xfoil; .dat, .aerodyn)",
-                )
-            })?,
+        None => Format::detect(path, &text).ok_or_else(|| {
+            input_error(
+                format!("{source}: cannot tell the airfoil format from the file name"),
+                format!(
+                    "give --format {} (by extension: {})",
+                    Format::NAMES.join("|"),
+                    Format::EXTENSIONS
+                ),
+            )
+        })?,
     };
     if args.mach.is_some() && format != Format::C81 {
         return Err(input_error(
@@ -346,12 +230,9 @@ fn load_file(args: &InputArgs, path: &Path, re: &[f64]) -> Result<Parsed, AppErr
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| source.clone());
-    let needs_re = match format {
-        Format::Csv => !csv_has_re_column(&text),
-        Format::C81 => true,
-        Format::Xfoil | Format::Aerodyn => false,
-    };
-    let label = if needs_re {
+    let label = if format.carries_reynolds(&text) {
+        None
+    } else {
         match re {
             [one] => Some(*one),
             [] => {
@@ -376,84 +257,55 @@ fn load_file(args: &InputArgs, path: &Path, re: &[f64]) -> Result<Parsed, AppErr
                 ))
             }
         }
-    } else {
-        None
     };
-    let err = |e: AirfoilError| airfoil_error(e, &source, &text, format);
-    let origin = format!("{source}, read as {}", format.name());
-    let mut notes = Vec::new();
-    let (title, provenance, polars, mach) = match format {
-        Format::Csv => {
-            let polars = csv::parse_polars(&text, &source, label).map_err(err)?;
-            (stem.clone(), leading_comments(&text, '#'), polars, None)
+    let data = io::parse(&text, &source, format, label, args.mach).map_err(|e| match e {
+        // A Mach column the C81 file does not have is the flag's fault.
+        AirfoilError::Invalid { .. } if args.mach.is_some() => {
+            input_error(format!("--mach: {e}"), Format::C81.help())
         }
+        e => airfoil_error(e, &source, &text, format),
+    })?;
+    let mut notes = Vec::new();
+    match format {
         Format::C81 => {
-            let table = c81::parse_c81(&text, &source).map_err(err)?;
-            let machs = table.mach_numbers().to_vec();
-            let polar = table
-                .polar(args.mach, label.unwrap_or(f64::NAN))
-                .map_err(|e| input_error(format!("--mach: {e}"), Format::C81.help()))?;
-            let mach = match args.mach {
-                Some(m) => machs
-                    .iter()
-                    .copied()
-                    .find(|x| (x - m).abs() <= 5e-4)
-                    .unwrap_or(m),
-                None => machs.iter().copied().fold(f64::INFINITY, f64::min),
-            };
+            let mach = data.mach.unwrap_or(f64::NAN);
+            let columns = &data.mach_columns;
             notes.push(format!(
                 "Mach {} column (the file has Mach {}){}",
                 crate::format::csv_num(mach),
-                machs
+                columns
                     .iter()
                     .map(|m| crate::format::csv_num(*m))
                     .collect::<Vec<_>>()
                     .join(", "),
-                if machs.len() > 1 && args.mach.is_none() {
+                if columns.len() > 1 && args.mach.is_none() {
                     "; pick another with --mach"
                 } else {
                     ""
                 }
             ));
-            let title = if table.title.is_empty() {
-                stem.clone()
-            } else {
-                table.title.clone()
-            };
-            (title.clone(), vec![title], vec![polar], Some(mach))
         }
         Format::Xfoil => {
-            let x = xfoil::parse_xfoil(&text, &source).map_err(err)?;
-            let mut note = format!("Mach {}", crate::format::csv_num(x.mach));
-            if let Some(n) = x.ncrit {
+            let mut note = format!("Mach {}", crate::format::csv_num(data.mach.unwrap_or(0.0)));
+            if let Some(n) = data.ncrit {
                 note.push_str(&format!(", Ncrit {}", crate::format::csv_num(n)));
             }
             notes.push(note);
-            let title = if x.airfoil.is_empty() {
-                stem.clone()
-            } else {
-                x.airfoil.clone()
-            };
-            (title, xfoil_header(&text), vec![x.polar], Some(x.mach))
         }
-        Format::Aerodyn => {
-            let a = aerodyn::parse_aerodyn(&text, &source).map_err(err)?;
-            let polars = a.polars().map_err(err)?;
-            (stem.clone(), leading_comments(&text, '!'), polars, None)
-        }
-    };
+        Format::Csv | Format::Aerodyn => {}
+    }
     let file_name = path
         .file_name()
         .map_or_else(|| source.clone(), |n| n.to_string_lossy().into_owned());
     Ok(Parsed {
-        name: stem,
-        title,
-        origin,
+        name: stem.clone(),
+        title: data.title.unwrap_or(stem),
+        origin: format!("{source}, read as {}", format.name()),
         source_label: format!("{file_name} ({})", format.name()),
-        provenance,
+        provenance: data.provenance,
         notes,
-        polars,
-        mach,
+        polars: data.polars,
+        mach: data.mach,
         re_labelled: label.is_some(),
     })
 }
@@ -556,33 +408,8 @@ pub fn all_cover_360(polars: &[PolarAtRe]) -> bool {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
-
     #[test]
-    fn formats_from_names_and_text() {
-        let f = |p: &str| Format::from_extension(Path::new(p));
-        assert_eq!(f("a.CSV"), Some(Format::Csv));
-        assert_eq!(f("a.c81"), Some(Format::C81));
-        assert_eq!(f("a.pol"), Some(Format::Xfoil));
-        assert_eq!(f("x.aerodyn.dat"), Some(Format::Aerodyn));
-        assert_eq!(f("a.txt"), None);
-        assert_eq!(Format::sniff("# x\nalpha_deg,cl,cd\n"), Some(Format::Csv));
-        assert_eq!(
-            Format::sniff(" Calculated polar for: NACA 0012\n"),
-            Some(Format::Xfoil)
-        );
-        assert_eq!(Format::sniff("2 NumTabs\n"), Some(Format::Aerodyn));
-        assert_eq!(Format::sniff("hello\n"), None);
-    }
-
-    #[test]
-    fn csv_header_and_comments() {
-        assert!(csv_has_re_column("# c\n\n Re , alpha_deg,cl,cd\n"));
-        assert!(!csv_has_re_column("alpha_deg,cl,cd\n1,2,3\n"));
-        assert_eq!(
-            leading_comments("# one\n#\n# ----\n#two\nalpha_deg\n# late\n", '#'),
-            vec!["one", "two"]
-        );
+    fn line_spans() {
         assert_eq!(crate::source::line_span("a\nbc\r\nd", 2), 2..4);
         assert_eq!(crate::source::line_span("a\n", 5), 2..2);
     }

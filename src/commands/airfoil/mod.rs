@@ -87,6 +87,14 @@ pub enum AirfoilCommand {
 }
 
 /// The section to read, and how.
+/// `--format`: the core registry's names ([`Format::NAMES`]).
+fn format_parser() -> impl clap::builder::TypedValueParser<Value = Format> {
+    use clap::builder::TypedValueParser as _;
+    clap::builder::PossibleValuesParser::new(Format::NAMES).try_map(|name| {
+        Format::from_name(&name).ok_or_else(|| format!("`{name}` is not an airfoil format"))
+    })
+}
+
 #[derive(Debug, Args)]
 pub struct InputArgs {
     /// A shipped section (naca0012, naca0015, goe429; NAME:rough for its rough-surface
@@ -95,7 +103,7 @@ pub struct InputArgs {
     pub input: String,
     /// The file's format [default: from the extension: .csv; .c81; .pol, .polar,
     /// .xfoil (XFOIL); .dat, .aerodyn (AeroDyn)].
-    #[arg(long, value_enum, value_name = "FORMAT")]
+    #[arg(long, value_name = "FORMAT", value_parser = format_parser())]
     pub format: Option<Format>,
     /// C81 input: the Mach column to read [default: the lowest].
     #[arg(long, value_name = "M", value_parser = parse_mach)]

@@ -249,7 +249,7 @@ impl Resolver<'_> {
                 ),
                 "not a shipped airfoil".into(),
             )
-            .add_help("for other sections give polar CSV files with kind = \"table\"");
+            .add_help("for other sections give polar files (csv, c81, xfoil, aerodyn) with kind = \"table\"");
         let key: String = name
             .chars()
             .filter(|c| !matches!(c, ' ' | '-' | '_' | '.'))

@@ -11,7 +11,8 @@
 //!
 //! Data: [`shipped`] polars (NACA 0012, NACA 0015, Göttingen 429; Re 10⁴–10⁷, smooth
 //! and rough [`Surface`], compiled in); readers for our [`csv`] (and [`csv::write_csv`]), [`c81`],
-//! [`xfoil`] and OpenFAST [`aerodyn`] files; [`extend`] turns an attached-flow
+//! [`xfoil`] and OpenFAST [`aerodyn`] files, recognised and read through one
+//! registry ([`io`]: the configuration and the CLI alike); [`extend`] turns an attached-flow
 //! polar into the 360° one a table needs.
 //!
 //! Angle of attack convention: α in (−π, π], positive nose-up relative to the
@@ -21,6 +22,7 @@ pub mod aerodyn;
 pub mod c81;
 pub mod csv;
 pub mod extend;
+pub mod io;
 pub mod parametric;
 pub mod shipped;
 pub mod table;
