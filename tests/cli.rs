@@ -6,12 +6,13 @@
 
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 use tempfile::TempDir;
 
-const BIN: &str = env!("CARGO_BIN_EXE_autorotor");
-const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+mod common;
+use common::*;
+
 const OUTPUT_FILES: [&str; 4] = [
     "history.csv",
     "azimuth.csv",
@@ -38,38 +39,6 @@ duration_s = 0.05
 airspeed_m_s = 36.48
 shaft_angle_deg = 4.0
 "#;
-
-fn autorotor(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .env("NO_COLOR", "1")
-        .output()
-        .expect("the autorotor binary runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let path = dir.join(name);
-    fs::write(&path, text).expect("write test file");
-    path
-}
-
-/// `simulate CONFIG --out DIR`.
-fn simulate(config: &Path, out: &Path) -> Output {
-    autorotor(&[
-        "simulate",
-        config.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ])
-}
 
 fn assert_ok(o: &Output) {
     assert_eq!(
@@ -741,10 +710,6 @@ min_rotor_speed_rpm = 100.0
 max_rotor_speed_rpm = 800.0
 points = 8
 "#;
-
-fn path_str(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
 
 fn json_file(path: &Path) -> serde_json::Value {
     let text = fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));

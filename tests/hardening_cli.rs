@@ -3,31 +3,16 @@
 
 use std::fs;
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Output;
 
 use tempfile::TempDir;
 
-const BIN: &str = env!("CARGO_BIN_EXE_autorotor");
+mod common;
+use common::*;
 
-fn autorotor(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .output()
-        .expect("run autorotor")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> String {
-    let p = dir.join(name);
-    fs::write(&p, text).unwrap();
-    p.to_string_lossy().into_owned()
+/// [`common::write`], as the text the command lines take.
+fn write_str(dir: &Path, name: &str, text: &str) -> String {
+    path_str(&write(dir, name, text)).to_string()
 }
 
 /// A fast steady case of the 30 ft rotor.
@@ -77,7 +62,7 @@ fn sweep_two_points(config: &str, out: &Path, extra: &[&str]) -> Output {
 #[test]
 fn sweep_jobs_are_bounded() {
     let tmp = TempDir::new().unwrap();
-    let config = write(tmp.path(), "s.toml", STEADY);
+    let config = write_str(tmp.path(), "s.toml", STEADY);
     let out = tmp.path().join("out");
     let o = sweep_two_points(&config, &out, &["--jobs", "65535"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
@@ -92,7 +77,7 @@ fn sweep_jobs_are_bounded() {
 #[test]
 fn steady_sweep_refuses_keys_it_never_reads() {
     let tmp = TempDir::new().unwrap();
-    let config = write(tmp.path(), "s.toml", STEADY);
+    let config = write_str(tmp.path(), "s.toml", STEADY);
     for key in [
         "maneuver.shaft_angle_deg.dip.depth=5,10",
         "maneuver.duration_s=1,2",
@@ -140,7 +125,7 @@ fn arrays_in_place_of_tables_are_refused() {
                 "[initial]\nrotor_speed_rpm = 380.0\n[maneuver]\nairspeed_m_s = 30.0\nshaft_angle_deg = 4.0\n"
             }
         );
-        let config = write(tmp.path(), "a.toml", &text);
+        let config = write_str(tmp.path(), "a.toml", &text);
         let o = autorotor(&["trim", &config, "--rpm", "380"]);
         assert_eq!(o.status.code(), Some(2), "{text}\n{}", stderr(&o));
         let err = stderr(&o);
@@ -153,7 +138,7 @@ fn arrays_in_place_of_tables_are_refused() {
 #[test]
 fn cross_key_errors_name_the_key_the_user_wrote() {
     let tmp = TempDir::new().unwrap();
-    let config = write(
+    let config = write_str(
         tmp.path(),
         "c.toml",
         "preset = \"prototype-30ft\"\n[airfoil]\nkind = \"parametric\"\ncd0 = 0.0\n\
@@ -175,7 +160,7 @@ fn cross_key_errors_name_the_key_the_user_wrote() {
 #[test]
 fn merge_says_what_differs_and_refuses_edited_rows() {
     let tmp = TempDir::new().unwrap();
-    let config = write(
+    let config = write_str(
         tmp.path(),
         "s.toml",
         &STEADY.replace(
@@ -248,7 +233,7 @@ fn printed_and_written_values_have_the_precision_they_have() {
         );
     }
     let tmp = TempDir::new().unwrap();
-    let config = write(
+    let config = write_str(
         tmp.path(),
         "s.toml",
         &STEADY.replace(
@@ -282,7 +267,7 @@ fn printed_and_written_values_have_the_precision_they_have() {
 #[test]
 fn column_names_are_plain_and_shared() {
     let tmp = TempDir::new().unwrap();
-    let config = write(
+    let config = write_str(
         tmp.path(),
         "r.toml",
         &STEADY
@@ -334,7 +319,7 @@ fn column_names_are_plain_and_shared() {
 #[test]
 fn huge_grid_values_are_shown_as_written() {
     let tmp = TempDir::new().unwrap();
-    let config = write(tmp.path(), "s.toml", STEADY);
+    let config = write_str(tmp.path(), "s.toml", STEADY);
     let out = tmp.path().join("out");
     let o = autorotor(&[
         "sweep",

@@ -6,14 +6,16 @@
 //! the user's units. The real binary, run with `--release`.
 
 use std::fs;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
 
 use serde_json::Value;
 use tempfile::TempDir;
 
-const BIN: &str = env!("CARGO_BIN_EXE_autorotor");
-const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+mod common;
+use common::{
+    autorotor, path_str, simulate, stderr_joined as stderr, stdout, write, ROOT, RUNAWAY_3FT,
+};
 
 /// The 30 ft rotor of `examples/fig13.toml` at its steady inputs, a short run.
 const BASE: &str = r#"
@@ -34,41 +36,6 @@ airspeed_m_s = 36.48
 shaft_angle_deg = 4.0
 collective_deg = 6.0
 "#;
-
-fn autorotor(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .env("NO_COLOR", "1")
-        .output()
-        .expect("the autorotor binary runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    // miette wraps long lines; join them for the content checks.
-    String::from_utf8_lossy(&o.stderr)
-        .lines()
-        .map(|l| l.trim_start_matches(['│', '×', ' ']).trim_end())
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let path = dir.join(name);
-    fs::write(&path, text).expect("write test file");
-    path
-}
-
-fn path_str(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-fn simulate(config: &Path, out: &Path) -> Output {
-    autorotor(&["simulate", path_str(config), "--out", path_str(out)])
-}
 
 fn code(o: &Output) -> Option<i32> {
     o.status.code()
@@ -346,22 +313,7 @@ fn no_stable_autorotation_speaks_rpm_and_hints_at_equilibria() {
 #[test]
 fn runaway_message_numbers_read_as_beyond_the_limit() {
     let tmp = TempDir::new().unwrap();
-    let config = write(
-        tmp.path(),
-        "runaway.toml",
-        r#"
-preset = "model-3ft"
-[numerics]
-settle_revs = 0
-[initial]
-rotor_speed_rpm = 1000.0
-[maneuver]
-duration_s = 1.0
-airspeed_m_s = 18.3
-shaft_angle_deg = 10.0
-external_torque_nm = 1e6
-"#,
-    );
+    let config = write(tmp.path(), "runaway.toml", RUNAWAY_3FT);
     let o = simulate(&config, &tmp.path().join("out"));
     let err = stderr(&o);
     assert_eq!(code(&o), Some(1), "{err}");

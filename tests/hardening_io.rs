@@ -4,14 +4,15 @@
 //! extension options. Each test runs the real binary in a temporary folder.
 
 use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 use tempfile::TempDir;
 
-const BIN: &str = env!("CARGO_BIN_EXE_autorotor");
-const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+mod common;
+use common::*;
+
 const ATTACHED: &str = "tests/fixtures/attached_polar.csv";
 
 /// A short run of the 30 ft rotor.
@@ -32,14 +33,6 @@ airspeed_m_s = 36.48
 shaft_angle_deg = 4.0
 "#;
 
-fn autorotor(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .env("NO_COLOR", "1")
-        .output()
-        .expect("the autorotor binary runs")
-}
-
 /// As [`autorotor`], but killed after `secs` (a binary that reads without
 /// bound, as `simulate /dev/zero` once did, must not hang the test).
 fn autorotor_within(args: &[&str], secs: u64) -> Output {
@@ -59,20 +52,6 @@ fn autorotor_within(args: &[&str], secs: u64) -> Output {
         std::thread::sleep(Duration::from_millis(10));
     }
     child.wait_with_output().unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let path = dir.join(name);
-    fs::write(&path, text).expect("write test file");
-    path
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 /// Exit code 2, every needle in stderr, no panic.
@@ -133,7 +112,15 @@ fn angles_beyond_180_deg_are_refused_not_a_panic() {
         "alpha_deg,cl,cd\n-1e25,0,0.01\n0,0,0.01\n5,0.5,0.01\n",
     );
     let svg = d.join("plot1.svg");
-    let o = autorotor(&["airfoil", "plot", s(&w), "--re", "1e6", "--out", s(&svg)]);
+    let o = autorotor(&[
+        "airfoil",
+        "plot",
+        path_str(&w),
+        "--re",
+        "1e6",
+        "--out",
+        path_str(&svg),
+    ]);
     assert_input_error(&o, &["line 2", "outside −180° … 180°", "alpha_deg"]);
     assert!(!svg.exists());
     // `show` once printed "α range: -1e16° … 5°"; `extend` dropped the row.
@@ -143,7 +130,7 @@ fn angles_beyond_180_deg_are_refused_not_a_panic() {
         "alpha_deg,cl,cd\n-1e16,0,0.01\n0,0,0.01\n5,0.5,0.01\n",
     );
     assert_input_error(
-        &autorotor(&["airfoil", "show", s(&w), "--re", "1e6"]),
+        &autorotor(&["airfoil", "show", path_str(&w), "--re", "1e6"]),
         &["line 2", "outside −180° … 180°"],
     );
     let w = write(
@@ -153,7 +140,15 @@ fn angles_beyond_180_deg_are_refused_not_a_panic() {
     );
     let out = d.join("ext.csv");
     assert_input_error(
-        &autorotor(&["airfoil", "extend", s(&w), "--re", "1e6", "--out", s(&out)]),
+        &autorotor(&[
+            "airfoil",
+            "extend",
+            path_str(&w),
+            "--re",
+            "1e6",
+            "--out",
+            path_str(&out),
+        ]),
         &["line 4", "α = 181°"],
     );
     // XFOIL.
@@ -164,7 +159,7 @@ fn angles_beyond_180_deg_are_refused_not_a_panic() {
     let bad = fixture.replacen("   1.000   0.1076", "   1e16    0.1076", 1);
     let pol = write(d, "far.pol", &bad);
     assert_input_error(
-        &autorotor(&["airfoil", "show", s(&pol)]),
+        &autorotor(&["airfoil", "show", path_str(&pol)]),
         &["far.pol", "line 14", "α = 1e16° is outside"],
     );
 }
@@ -195,7 +190,7 @@ fn special_files_at_output_paths_are_never_replaced() {
                 "--to",
                 "csv",
                 "--out",
-                s(&link),
+                path_str(&link),
             ],
             &link,
             "is a symbolic link",
@@ -208,7 +203,7 @@ fn special_files_at_output_paths_are_never_replaced() {
                 "--to",
                 "csv",
                 "--out",
-                s(&fifo),
+                path_str(&fifo),
             ],
             &fifo,
             "is not a regular file",
@@ -221,7 +216,7 @@ fn special_files_at_output_paths_are_never_replaced() {
                 "--re",
                 "5e5",
                 "--out",
-                s(&fifo),
+                path_str(&fifo),
             ],
             &fifo,
             "is not a regular file",
@@ -234,31 +229,31 @@ fn special_files_at_output_paths_are_never_replaced() {
                 "--re",
                 "5e5",
                 "--out",
-                s(&link),
+                path_str(&link),
             ],
             &link,
             "is a symbolic link",
         ),
         (
-            vec!["airfoil", "plot", "naca0012", "--out", s(&fifo_svg)],
+            vec!["airfoil", "plot", "naca0012", "--out", path_str(&fifo_svg)],
             &fifo_svg,
             "is not a regular file",
         ),
         (
-            vec!["airfoil", "plot", "naca0012", "--out", s(&link_svg)],
+            vec!["airfoil", "plot", "naca0012", "--out", path_str(&link_svg)],
             &link_svg,
             "is a symbolic link",
         ),
         // The CSV beside the plot is a FIFO.
         (
-            vec!["airfoil", "plot", "naca0012", "--out", s(&fifo_png)],
+            vec!["airfoil", "plot", "naca0012", "--out", path_str(&fifo_png)],
             &fifo,
             "is not a regular file",
         ),
     ];
     for (args, path, needle) in cases {
         let o = autorotor(&args);
-        assert_input_error(&o, &[needle, s(path)]);
+        assert_input_error(&o, &[needle, path_str(path)]);
         assert!(
             fs::symlink_metadata(path).unwrap().file_type().is_symlink() || is_fifo(path),
             "{args:?} replaced {}",
@@ -285,7 +280,7 @@ fn special_files_at_output_paths_are_never_replaced() {
         } else {
             std::os::unix::fs::symlink(&target, &special).unwrap();
         }
-        let o = autorotor(&["simulate", s(&config), "--out", s(&out)]);
+        let o = autorotor(&["simulate", path_str(&config), "--out", path_str(&out)]);
         assert_input_error(&o, &[name]);
         assert!(
             is_fifo(&special)
@@ -301,7 +296,7 @@ fn special_files_at_output_paths_are_never_replaced() {
     let out = d.join("out-trim");
     fs::create_dir(&out).unwrap();
     mkfifo(&out.join("trim.json"));
-    let o = autorotor(&["trim", s(&config), "--out", s(&out)]);
+    let o = autorotor(&["trim", path_str(&config), "--out", path_str(&out)]);
     assert_input_error(&o, &["trim.json", "is not a regular file"]);
     assert!(is_fifo(&out.join("trim.json")));
     assert_eq!(fs::read_to_string(&target).unwrap(), "keep me\n");
@@ -352,7 +347,7 @@ fn interrupted_simulate(signal: &str) -> (Option<i32>, TempDir) {
     );
     let out = tmp.path().join("out");
     let mut child = Command::new(BIN)
-        .args(["simulate", s(&config), "--out", s(&out)])
+        .args(["simulate", path_str(&config), "--out", path_str(&out)])
         .env("NO_COLOR", "1")
         .stdout(Stdio::null())
         .stderr(Stdio::null())
@@ -402,24 +397,9 @@ fn an_interrupted_simulate_leaves_nothing_that_looks_complete() {
 #[test]
 fn a_stopped_run_is_marked_incomplete() {
     let tmp = TempDir::new().unwrap();
-    let config = write(
-        tmp.path(),
-        "runaway.toml",
-        r#"
-preset = "model-3ft"
-[numerics]
-settle_revs = 0
-[initial]
-rotor_speed_rpm = 1000.0
-[maneuver]
-duration_s = 1.0
-airspeed_m_s = 18.3
-shaft_angle_deg = 10.0
-external_torque_nm = 1e6
-"#,
-    );
+    let config = write(tmp.path(), "runaway.toml", RUNAWAY_3FT);
     let out = tmp.path().join("out");
-    let o = autorotor(&["simulate", s(&config), "--out", s(&out)]);
+    let o = autorotor(&["simulate", path_str(&config), "--out", path_str(&out)]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let summary: serde_json::Value =
         serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
@@ -433,7 +413,7 @@ external_torque_nm = 1e6
 
     let config = write(tmp.path(), "base.toml", BASE);
     let out = tmp.path().join("ok");
-    let o = autorotor(&["simulate", s(&config), "--out", s(&out)]);
+    let o = autorotor(&["simulate", path_str(&config), "--out", path_str(&out)]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let summary: serde_json::Value =
         serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
@@ -467,7 +447,7 @@ fn rows_with_a_missing_value_are_refused_not_shifted() {
         .unwrap();
     let f = write(d, "shifted.dat", &bad);
     assert_input_error(
-        &autorotor(&["airfoil", "show", s(&f)]),
+        &autorotor(&["airfoil", "show", path_str(&f)]),
         &[
             "shifted.dat",
             &format!("line {line}"),
@@ -485,7 +465,7 @@ fn rows_with_a_missing_value_are_refused_not_shifted() {
     );
     let f = write(d, "shifted.pol", &bad);
     assert_input_error(
-        &autorotor(&["airfoil", "show", s(&f)]),
+        &autorotor(&["airfoil", "show", path_str(&f)]),
         &[
             "shifted.pol",
             "line 15",
@@ -506,11 +486,11 @@ fn inputs_must_be_regular_files_within_the_size_caps() {
     let start = Instant::now();
     // /dev/zero once grew without bound.
     assert_input_error(
-        &autorotor_within(&["simulate", "/dev/zero", "--out", s(&out)], 10),
+        &autorotor_within(&["simulate", "/dev/zero", "--out", path_str(&out)], 10),
         &["/dev/zero", "is not a regular file"],
     );
     assert_input_error(
-        &autorotor(&["simulate", s(d), "--out", s(&out)]),
+        &autorotor(&["simulate", path_str(d), "--out", path_str(&out)]),
         &["is a directory"],
     );
     let big = write(
@@ -519,14 +499,14 @@ fn inputs_must_be_regular_files_within_the_size_caps() {
         &format!("{BASE}\n{}", "# padding\n".repeat(440_000)),
     );
     assert_input_error(
-        &autorotor(&["simulate", s(&big), "--out", s(&out)]),
+        &autorotor(&["simulate", path_str(&big), "--out", path_str(&out)]),
         &["big.toml", "is larger than the limit of 4 MiB"],
     );
     assert!(!out.exists());
     // Airfoil files: `show` and a config's table.
     for (path, needle) in [
         ("/dev/null", "is not a regular file"),
-        (s(d), "is a directory"),
+        (path_str(d), "is a directory"),
     ] {
         assert_input_error(&autorotor(&["airfoil", "show", path]), &[path, needle]);
         let config = write(
@@ -539,7 +519,7 @@ fn inputs_must_be_regular_files_within_the_size_caps() {
                 ),
             ),
         );
-        let o = autorotor(&["simulate", s(&config), "--out", s(&out)]);
+        let o = autorotor(&["simulate", path_str(&config), "--out", path_str(&out)]);
         assert_input_error(&o, &["airfoil.files[0].path", needle]);
         assert!(!stderr(&o).contains("not found"), "{}", stderr(&o));
     }
@@ -553,7 +533,7 @@ fn inputs_must_be_regular_files_within_the_size_caps() {
     }
     assert!(fs::metadata(&huge).unwrap().len() > 16 << 20);
     assert_input_error(
-        &autorotor(&["airfoil", "show", s(&huge), "--re", "1e6"]),
+        &autorotor(&["airfoil", "show", path_str(&huge), "--re", "1e6"]),
         &["huge.csv", "is larger than the limit of 16 MiB"],
     );
     assert!(start.elapsed() < Duration::from_secs(10));
@@ -573,7 +553,12 @@ fn huge_values_are_cut_in_error_snippets() {
         ),
     );
     let start = Instant::now();
-    let o = autorotor(&["simulate", s(&config), "--out", s(&tmp.path().join("out"))]);
+    let o = autorotor(&[
+        "simulate",
+        path_str(&config),
+        "--out",
+        path_str(&tmp.path().join("out")),
+    ]);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "{}", &err[..err.len().min(2000)]);
     assert!(err.len() < 5_000, "{} bytes of stderr", err.len());
@@ -625,7 +610,7 @@ fn extension_options_are_range_checked_with_their_units() {
             flag,
             value,
             "--out",
-            s(&out),
+            path_str(&out),
         ]);
         assert_input_error(&o, needles);
         let o = autorotor(&[
@@ -640,7 +625,7 @@ fn extension_options_are_range_checked_with_their_units() {
             flag,
             value,
             "--out",
-            s(&out),
+            path_str(&out),
         ]);
         assert_input_error(&o, needles);
     }
