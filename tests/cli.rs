@@ -661,35 +661,6 @@ fn config_reference_doc_matches_help() {
 
 // ---- steady commands: trim, torque-curve, hump, sweep, merge --------------
 
-/// The 30 ft rotor at the paper's operating point for the steady commands:
-/// no duration; a narrow rotor-speed range around the autorotation (about
-/// 375 rpm with the §12 parametric section, pinned here: the shipped NACA 0015
-/// default autorotates near 411 rpm) with few scan points, and a coarse
-/// azimuth step and quadrature (debug binary: keep it fast).
-const STEADY: &str = r#"
-preset = "prototype-30ft"
-
-[airfoil]
-kind = "parametric"
-
-[numerics]
-step_deg = 5.0
-lift_points = 8
-tip_points = 2
-
-[initial]
-rotor_speed_rpm = 380.0
-
-[maneuver]
-airspeed_m_s = 36.48
-shaft_angle_deg = 4.0
-
-[equilibria]
-min_rotor_speed_rpm = 330.0
-max_rotor_speed_rpm = 430.0
-points = 5
-"#;
-
 /// The 6 ft rotor at the paper's Fig. 11/12 conditions (docs/theory.md §11).
 const SIX_FT: &str = r#"
 preset = "lock-townend-6ft"

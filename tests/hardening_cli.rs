@@ -15,30 +15,12 @@ fn write_str(dir: &Path, name: &str, text: &str) -> String {
     path_str(&write(dir, name, text)).to_string()
 }
 
-/// A fast steady case of the 30 ft rotor.
-const STEADY: &str = r#"
-preset = "prototype-30ft"
+/// [`STEADY`] with the shaft angle a dip (the steady analyses see its base).
+fn steady_with_dip() -> String {
+    STEADY.replace("shaft_angle_deg = 4.0", DIP)
+}
 
-[airfoil]
-kind = "parametric"
-
-[numerics]
-step_deg = 5.0
-lift_points = 8
-tip_points = 2
-
-[initial]
-rotor_speed_rpm = 380.0
-
-[maneuver]
-airspeed_m_s = 36.48
-shaft_angle_deg = { dip = { base = 4.0, depth = 4.0, start_s = 0.5, down_s = 1.0, up_s = 1.0 } }
-
-[equilibria]
-min_rotor_speed_rpm = 330.0
-max_rotor_speed_rpm = 430.0
-points = 5
-"#;
+const DIP: &str = "shaft_angle_deg = { dip = { base = 4.0, depth = 4.0, start_s = 0.5, down_s = 1.0, up_s = 1.0 } }";
 
 /// `sweep CONFIG --values maneuver.airspeed_m_s=36,37 --analysis trim` with
 /// `extra` arguments, into `out`.
@@ -62,7 +44,7 @@ fn sweep_two_points(config: &str, out: &Path, extra: &[&str]) -> Output {
 #[test]
 fn sweep_jobs_are_bounded() {
     let tmp = TempDir::new().unwrap();
-    let config = write_str(tmp.path(), "s.toml", STEADY);
+    let config = write_str(tmp.path(), "s.toml", &steady_with_dip());
     let out = tmp.path().join("out");
     let o = sweep_two_points(&config, &out, &["--jobs", "65535"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
@@ -77,7 +59,7 @@ fn sweep_jobs_are_bounded() {
 #[test]
 fn steady_sweep_refuses_keys_it_never_reads() {
     let tmp = TempDir::new().unwrap();
-    let config = write_str(tmp.path(), "s.toml", STEADY);
+    let config = write_str(tmp.path(), "s.toml", &steady_with_dip());
     for key in [
         "maneuver.shaft_angle_deg.dip.depth=5,10",
         "maneuver.duration_s=1,2",
@@ -160,14 +142,7 @@ fn cross_key_errors_name_the_key_the_user_wrote() {
 #[test]
 fn merge_says_what_differs_and_refuses_edited_rows() {
     let tmp = TempDir::new().unwrap();
-    let config = write_str(
-        tmp.path(),
-        "s.toml",
-        &STEADY.replace(
-            "shaft_angle_deg = { dip = { base = 4.0, depth = 4.0, start_s = 0.5, down_s = 1.0, up_s = 1.0 } }",
-            "shaft_angle_deg = 4.0",
-        ),
-    );
+    let config = write_str(tmp.path(), "s.toml", STEADY);
     let parts = tmp.path().join("parts");
     for shard in ["1/2", "2/2"] {
         let o = sweep_two_points(&config, &parts, &["--shard", shard]);
@@ -233,14 +208,7 @@ fn printed_and_written_values_have_the_precision_they_have() {
         );
     }
     let tmp = TempDir::new().unwrap();
-    let config = write_str(
-        tmp.path(),
-        "s.toml",
-        &STEADY.replace(
-            "shaft_angle_deg = { dip = { base = 4.0, depth = 4.0, start_s = 0.5, down_s = 1.0, up_s = 1.0 } }",
-            "shaft_angle_deg = 4.0",
-        ),
-    );
+    let config = write_str(tmp.path(), "s.toml", STEADY);
     let o = autorotor(&[
         "trim",
         &config,
@@ -319,7 +287,7 @@ fn column_names_are_plain_and_shared() {
 #[test]
 fn huge_grid_values_are_shown_as_written() {
     let tmp = TempDir::new().unwrap();
-    let config = write_str(tmp.path(), "s.toml", STEADY);
+    let config = write_str(tmp.path(), "s.toml", &steady_with_dip());
     let out = tmp.path().join("out");
     let o = autorotor(&[
         "sweep",
