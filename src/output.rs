@@ -19,6 +19,7 @@
 use std::fs::File;
 use std::io::{self, BufWriter, Write};
 
+use autorotor_core::coefficients::{wind_axes, RotorCoefficients, RotorState};
 use autorotor_core::dynamics::{idx, RotorModel};
 use autorotor_core::schedule::Schedule;
 use autorotor_core::simulate::{AzimuthCrossing, Extreme, Record, Recorder, Summary};
@@ -97,22 +98,35 @@ pub fn derive(rec: &Record, model: &RotorModel) -> Derived {
     let omega = rec.state.get(idx::OMEGA).copied().unwrap_or(0.0);
     let v_i = rec.state.get(idx::INFLOW).copied().unwrap_or(0.0);
     let tip_m_s = omega * r.radius_m;
+    let (lift_n, drag_n) = wind_axes(t, h, sa, ca);
     let mut d = Derived {
         thrust_n: t,
         h_force_n: h,
         side_force_n: total.side_force_n * r.rotation.lateral_sign(),
         aero_torque_nm: total.torque_nm,
-        lift_n: t * ca - h * sa,
-        drag_n: t * sa + h * ca,
+        lift_n,
+        drag_n,
         ..Derived::default()
     };
     if tip_m_s.abs() >= MIN_TIP_SPEED_M_S {
-        let q = model.atmosphere.density_kg_m3 * r.disk_area_m2() * tip_m_s * tip_m_s;
-        d.c_t = Some(t / q);
-        d.c_h = Some(h / q);
-        d.c_q = Some(-total.torque_nm / (q * r.radius_m));
-        d.mu = Some(u.airspeed_m_s * ca / tip_m_s);
-        d.inflow_ratio = Some((u.airspeed_m_s * sa - v_i) / tip_m_s);
+        let c = RotorCoefficients::of(
+            model,
+            &RotorState {
+                omega_rad_s: omega,
+                thrust_n: t,
+                h_force_n: h,
+                aero_torque_nm: total.torque_nm,
+                airspeed_m_s: u.airspeed_m_s,
+                sin_alpha: sa,
+                cos_alpha: ca,
+                induced_velocity_m_s: v_i,
+            },
+        );
+        d.c_t = Some(c.c_t);
+        d.c_h = Some(c.c_h);
+        d.c_q = Some(c.c_q);
+        d.mu = Some(c.mu);
+        d.inflow_ratio = Some(c.inflow_ratio);
     }
     d
 }

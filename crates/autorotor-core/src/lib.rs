@@ -32,6 +32,7 @@
 pub mod aero;
 pub mod airfoil;
 pub mod atmosphere;
+pub mod coefficients;
 pub mod dynamics;
 pub mod equilibria;
 pub mod fastmath;

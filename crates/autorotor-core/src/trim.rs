@@ -21,6 +21,7 @@
 //! revolution-averaged loads and coefficients, flap harmonics of blade 1
 //! (the paper's Eq. 1), and β at ψ = 0° and 180°.
 
+use crate::coefficients::{wind_axes, RotorCoefficients, RotorState};
 use crate::dynamics::{idx, Maneuver, RotorModel, RotorSystem};
 use crate::harmonics::{flap_harmonics, FlapHarmonics};
 use crate::inflow::InflowModel;
@@ -592,18 +593,25 @@ impl<'a> Trimmer<'a> {
             *v /= n;
         }
         let (sa, ca) = (u.sin_shaft_angle, u.cos_shaft_angle);
-        avg.lift_n = avg.thrust_n * ca - avg.h_force_n * sa;
-        avg.drag_n = avg.thrust_n * sa + avg.h_force_n * ca;
-        let r = model.rotor.radius_m;
-        let tip = omega * r;
-        let q_ref = model.atmosphere.density_kg_m3 * model.rotor.disk_area_m2() * tip * tip;
-        if q_ref > 0.0 {
-            avg.c_t = avg.thrust_n / q_ref;
-            avg.c_h = avg.h_force_n / q_ref;
-            avg.c_q = -avg.aero_torque_nm / (q_ref * r);
+        (avg.lift_n, avg.drag_n) = wind_axes(avg.thrust_n, avg.h_force_n, sa, ca);
+        let c = RotorCoefficients::of(
+            model,
+            &RotorState {
+                omega_rad_s: omega,
+                thrust_n: avg.thrust_n,
+                h_force_n: avg.h_force_n,
+                aero_torque_nm: avg.aero_torque_nm,
+                airspeed_m_s: u.airspeed_m_s,
+                sin_alpha: sa,
+                cos_alpha: ca,
+                induced_velocity_m_s: avg.induced_velocity_m_s,
+            },
+        );
+        if c.c_t.is_finite() {
+            (avg.c_t, avg.c_h, avg.c_q) = (c.c_t, c.c_h, c.c_q);
         }
-        avg.mu = u.airspeed_m_s * ca / tip;
-        avg.lambda = (u.airspeed_m_s * sa - avg.induced_velocity_m_s) / tip;
+        (avg.mu, avg.lambda) = (c.mu, c.inflow_ratio);
+        let r = model.rotor.radius_m;
         let t_scale = self.sys.thrust_per_2rho_a(avg.thrust_n);
         let glauert_residual = match model.options.inflow {
             InflowModel::Prescribed { .. } => 0.0,
