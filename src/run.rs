@@ -80,36 +80,25 @@ pub fn run(setup: RunSetup, resolved: &Resolved, out_dir: &Path) -> Result<Outco
     let mut outputs = Outputs::new();
     let history_path = outputs.commit(history)?;
     let azimuth_path = outputs.commit(azimuth)?;
+    let input = SummaryInput {
+        preset: resolved.preset.as_deref(),
+        blades: resolved.rotor.blades,
+        history_rows: recorder.rows,
+        azimuth_crossings: recorder.crossings,
+        last: recorder.last,
+    };
     let summary = match result {
         Ok(s) => s,
         Err(e) => {
             // Keep what was written, marked as a stopped run.
-            let json = incomplete_summary_json(
-                &e.to_string(),
-                &SummaryInput {
-                    preset: resolved.preset.as_deref(),
-                    blades: resolved.rotor.blades,
-                    history_rows: recorder.rows,
-                    azimuth_crossings: recorder.crossings,
-                    last: recorder.last,
-                },
-            );
+            let json = incomplete_summary_json(&e.to_string(), &input);
             outputs.write(out_dir, SUMMARY_JSON, &json)?;
             outputs.finish();
             return Err(AppError::Simulation(e));
         }
     };
 
-    let json = summary_json(
-        &summary,
-        &SummaryInput {
-            preset: resolved.preset.as_deref(),
-            blades: resolved.rotor.blades,
-            history_rows: recorder.rows,
-            azimuth_crossings: recorder.crossings,
-            last: recorder.last,
-        },
-    );
+    let json = summary_json(&summary, &input);
     let summary_path = outputs.write(out_dir, SUMMARY_JSON, &json)?;
     outputs.finish();
     Ok(Outcome {

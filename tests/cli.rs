@@ -404,22 +404,7 @@ fn stopped_rotor_has_empty_coefficients() {
 fn runaway_rotor_is_a_numerical_failure() {
     let tmp = TempDir::new().unwrap();
     // The 3 ft model's tiny polar inertia with a huge prerotator torque.
-    let config = write(
-        tmp.path(),
-        "runaway.toml",
-        r#"
-preset = "model-3ft"
-[numerics]
-settle_revs = 0
-[initial]
-rotor_speed_rpm = 1000.0
-[maneuver]
-duration_s = 1.0
-airspeed_m_s = 18.3
-shaft_angle_deg = 10.0
-external_torque_nm = 1e6
-"#,
-    );
+    let config = write(tmp.path(), "runaway.toml", RUNAWAY_3FT);
     let out = tmp.path().join("out");
     let o = simulate(&config, &out);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
