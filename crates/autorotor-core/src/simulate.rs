@@ -117,6 +117,16 @@ pub struct AzimuthCrossing {
     pub flap_rad: f64,
 }
 
+/// Record the state `x` at time `t_s` with its inputs and loads.
+fn record_state(recorder: &mut dyn Recorder, sys: &RotorSystem<'_>, t_s: f64, x: &[f64]) {
+    recorder.record(&Record {
+        t_s,
+        state: x,
+        inputs: sys.inputs(t_s),
+        evaluation: &sys.evaluate(t_s, x),
+    });
+}
+
 /// Receives the simulation output as it is produced.
 pub trait Recorder {
     fn record(&mut self, record: &Record);
@@ -395,12 +405,7 @@ pub fn simulate(
     let mut t = 0.0;
     let recording = recorder.wants_records();
     if recording {
-        recorder.record(&Record {
-            t_s: t,
-            state: &x,
-            inputs: sys.inputs(t),
-            evaluation: &sys.evaluate(t, &x),
-        });
+        record_state(recorder, &sys, t, &x);
     }
     let mut summary = Summary {
         steps: 0,
@@ -457,12 +462,7 @@ pub fn simulate(
         if let Err(e) = check_domain(&x, t_new, b) {
             // The state that left the domain is the last record.
             if recording {
-                recorder.record(&Record {
-                    t_s: t_new,
-                    state: &x,
-                    inputs: sys.inputs(t_new),
-                    evaluation: &sys.evaluate(t_new, &x),
-                });
+                record_state(recorder, &sys, t_new, &x);
             }
             return Err(e);
         }
@@ -485,12 +485,7 @@ pub fn simulate(
         t = t_new;
         track_extremes(&mut summary, model, t, &x);
         if recording && (step % spec.output_every_steps.max(1) == 0 || t >= end) {
-            recorder.record(&Record {
-                t_s: t,
-                state: &x,
-                inputs: sys.inputs(t),
-                evaluation: &sys.evaluate(t, &x),
-            });
+            record_state(recorder, &sys, t, &x);
         }
     }
     summary.steps = step;
