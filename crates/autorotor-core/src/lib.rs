@@ -45,6 +45,7 @@ pub mod names;
 pub mod numerics;
 pub mod oracle;
 pub mod rotor_system;
+pub mod safety;
 pub mod schedule;
 pub mod simulate;
 pub mod steady;

@@ -123,14 +123,32 @@ pub struct AzimuthCrossing {
     pub flap_rad: f64,
 }
 
-/// Record the state `x` at time `t_s` with its inputs and loads.
-fn record_state(recorder: &mut dyn Recorder, sys: &RotorSystem<'_>, t_s: f64, x: &[f64]) {
-    recorder.record(&Record {
+/// Give the step that reached `x` at `t_s` to a recorder that wants every
+/// step, and record it when it is an output step (`output`); the loads are
+/// evaluated once for both.
+fn step_state(
+    recorder: &mut dyn Recorder,
+    sys: &RotorSystem<'_>,
+    t_s: f64,
+    x: &[f64],
+    output: bool,
+) {
+    let stepping = recorder.wants_steps();
+    if !(stepping || output) {
+        return;
+    }
+    let record = Record {
         t_s,
         state: x,
         inputs: sys.inputs(t_s),
         evaluation: &sys.evaluate(t_s, x),
-    });
+    };
+    if stepping {
+        recorder.step(&record);
+    }
+    if output {
+        recorder.record(&record);
+    }
 }
 
 /// Receives the simulation output as it is produced.
@@ -144,6 +162,44 @@ pub trait Recorder {
     /// output evaluations).
     fn wants_records(&self) -> bool {
         true
+    }
+    /// Whether [`Recorder::step`] is wanted (default: no).
+    fn wants_steps(&self) -> bool {
+        false
+    }
+    /// Receive every step after settling, t = 0 included, whatever
+    /// [`SimulationSpec::output_every_steps`] says (default: ignored).
+    fn step(&mut self, _record: &Record) {}
+}
+
+/// Two recorders fed the same run (e.g. the history files and a
+/// [`SafetyMonitor`](crate::safety::SafetyMonitor)).
+pub struct Both<'a>(pub &'a mut dyn Recorder, pub &'a mut dyn Recorder);
+
+impl Recorder for Both<'_> {
+    fn record(&mut self, record: &Record) {
+        for r in [&mut *self.0, &mut *self.1] {
+            if r.wants_records() {
+                r.record(record);
+            }
+        }
+    }
+    fn crossing(&mut self, crossing: &AzimuthCrossing) {
+        self.0.crossing(crossing);
+        self.1.crossing(crossing);
+    }
+    fn wants_records(&self) -> bool {
+        self.0.wants_records() || self.1.wants_records()
+    }
+    fn wants_steps(&self) -> bool {
+        self.0.wants_steps() || self.1.wants_steps()
+    }
+    fn step(&mut self, record: &Record) {
+        for r in [&mut *self.0, &mut *self.1] {
+            if r.wants_steps() {
+                r.step(record);
+            }
+        }
     }
 }
 
@@ -471,9 +527,7 @@ pub fn simulate(
     let initial_state = x.clone();
     let mut t = 0.0;
     let recording = recorder.wants_records();
-    if recording {
-        record_state(recorder, &sys, t, &x);
-    }
+    step_state(recorder, &sys, t, &x, recording);
     let mut summary = Summary {
         steps: 0,
         final_time_s: 0.0,
@@ -528,9 +582,7 @@ pub fn simulate(
         step += 1;
         if let Err(e) = check_domain(&x, t_new, &layout) {
             // The state that left the domain is the last record.
-            if recording {
-                record_state(recorder, &sys, t_new, &x);
-            }
+            step_state(recorder, &sys, t_new, &x, recording);
             return Err(e);
         }
         let tip_speed_m_s = x[StateLayout::OMEGA].abs() * model.rotor.radius_m;
@@ -551,9 +603,8 @@ pub fn simulate(
         report_crossings(&sys, t, h, &prev, &prev_dx, &x, &dx, recorder);
         t = t_new;
         track_extremes(&mut summary, model, t, &x);
-        if recording && (step % spec.output_every_steps.max(1) == 0 || t >= end) {
-            record_state(recorder, &sys, t, &x);
-        }
+        let output = recording && (step % spec.output_every_steps.max(1) == 0 || t >= end);
+        step_state(recorder, &sys, t, &x, output);
     }
     summary.steps = step;
     summary.final_time_s = t;

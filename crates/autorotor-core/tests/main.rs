@@ -13,6 +13,7 @@ mod map;
 mod oracles;
 mod pca2;
 mod properties;
+mod safety;
 mod sanity;
 mod teeter;
 mod yawed;
