@@ -144,6 +144,9 @@ pub enum Command {
     /// The hump speed and what a released rotor does; or the minimum shaft angle.
     #[command(long_about = HUMP_ABOUT, after_help = EXIT_CODES, after_long_help = steady_long_help())]
     Hump(HumpArgs),
+    /// Run a simulation and judge it: safe, marginal or unsafe, with the numbers behind it.
+    #[command(long_about = SAFETY_ABOUT, after_help = EXIT_CODES)]
+    Safety(SafetyArgs),
     /// Run a steady analysis over a grid of configuration values (parallel, shardable).
     #[command(long_about = SWEEP_ABOUT, after_help = EXIT_CODES, after_long_help = steady_long_help())]
     Sweep(SweepArgs),
@@ -337,6 +340,39 @@ pub struct SimulateArgs {
 }
 
 #[derive(Debug, Args)]
+pub struct SafetyArgs {
+    /// Configuration file (TOML) of `autorotor simulate`, with `[limits]` (and `[aircraft]`
+    /// for the load factor).
+    pub config: PathBuf,
+    /// Also write the run's files (as `simulate --out` does) into DIR.
+    #[arg(long, short, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print the safety record as JSON (the `safety` section of summary.json).
+    #[arg(long)]
+    pub json: bool,
+    /// Print nothing on success.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+const SAFETY_ABOUT: &str = "\
+Run the simulation of CONFIG (as `simulate` does) and judge it (docs/theory.md §18):
+per-revolution means of rotor speed and load factor, the margins to the rotor-speed
+limits and the time beyond them, each blade's flap angle over the tail (ψ = 0°) and the
+nose (ψ = 180°) against the stops and `limits.clearance_flap_deg`, every stop contact
+(blade, time, duration, peak moment), the recovery to `safety.recovery_fraction` of the
+initial rotor speed, and the hump speed at the run's final inputs (the torque curve
+over `[equilibria]` at those inputs held constant; a rotor that ends below it cannot
+recover without a change of inputs).
+
+The verdict is the worst rule that fired: unsafe (stopped run, stop contact, below the
+tail clearance, beyond a rotor-speed limit, below the hump speed at the end, no
+autorotation at the final inputs), marginal (within `safety.marginal_rotor_speed_fraction`
+of a rotor-speed limit, within `safety.marginal_flap_margin_deg` of a stop or the
+clearance, not recovered by the end, below the hump speed during the run), else safe.
+The exit code does not depend on the verdict.";
+
+#[derive(Debug, Args)]
 pub struct PresetsArgs {
     /// Print preset NAME as a `[rotor]` + `[airfoil]` TOML block to paste into a config.
     #[arg(long, value_name = "NAME")]
@@ -443,6 +479,7 @@ fn dispatch(cmd: &Command) -> Result<(), AppError> {
         Command::Trim(args) => crate::commands::trim::run(args),
         Command::TorqueCurve(args) => crate::commands::curve::torque_curve(args),
         Command::Hump(args) => crate::commands::curve::hump(args),
+        Command::Safety(args) => crate::commands::safety::run(args),
         Command::Sweep(args) => crate::sweep::run(args),
         Command::Merge(args) => crate::sweep::merge::run(args),
         Command::Airfoil(args) => crate::commands::airfoil::run(args),
@@ -482,7 +519,7 @@ fn simulate(args: &SimulateArgs) -> Result<(), AppError> {
     let Some(out) = &args.out else {
         return Err(AppError::Usage("--out DIR is required".into()));
     };
-    let outcome = run::run(setup, res, out)?;
+    let outcome = run::run(setup, res, out, run::Judging::default())?;
     if !args.quiet {
         print!("{}", human_summary(res, &outcome, out));
     }
@@ -544,6 +581,11 @@ fn human_summary(res: &config::Resolved, o: &run::Outcome, out: &Path) -> String
             ));
         }
     }
+    let v = &o.safety.verdict;
+    text.push_str(&format!(
+        "  safety ({}): {} — {}\n",
+        "hump speed not checked; `autorotor safety` checks it", v.level, v.reason
+    ));
     text.push_str(&format!(
         "  {} steps; {} history rows, {} azimuth crossings\n",
         s.steps, o.history_rows, o.azimuth_crossings

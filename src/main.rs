@@ -4,6 +4,7 @@
 //! `trim`, `torque-curve` and `hump` analyse the steady rotor (periodic
 //! trims, equilibria, hump speed); `sweep` runs one of those over a grid of
 //! configuration values (in parallel, or sharded and joined by `merge`);
+//! `safety` runs a simulation and judges it against the rotor's limits;
 //! `autorotor presets [--show NAME]` lists the built-in rotors;
 //! `autorotor airfoil show|convert|extend|plot` works with section data
 //! (plots through [`plot`]). The physics

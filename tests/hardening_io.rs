@@ -409,6 +409,12 @@ fn a_stopped_run_is_marked_incomplete() {
         "{summary}"
     );
     assert!(out.join("history.csv").is_file());
+    // The safety verdict of a stopped run says it stopped.
+    assert_eq!(summary["safety"]["verdict"], "unsafe", "{summary}");
+    assert_eq!(
+        summary["safety"]["findings"][0]["rule"], "stopped",
+        "{summary}"
+    );
     no_temporaries(&out);
 
     let config = write(tmp.path(), "base.toml", BASE);
@@ -424,6 +430,7 @@ fn a_stopped_run_is_marked_incomplete() {
             "azimuth.csv",
             "config.resolved.toml",
             "history.csv",
+            "revolutions.csv",
             "summary.json"
         ]
     );

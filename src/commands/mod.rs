@@ -3,12 +3,13 @@
 //! readable report and, with `--out DIR`, writes its JSON/CSV files and
 //! `config.resolved.toml` (running the same command on that file reproduces
 //! the files byte for byte). `airfoil` ([`airfoil`]) looks at, converts,
-//! extends and plots airfoil section data. `reproduce`, `sweep` and `merge`
+//! extends and plots airfoil section data. `safety` ([`safety`]) runs a
+//! simulation and judges it against the rotor's limits. `reproduce`, `sweep` and `merge`
 //! are run by `autorotor-report` directly.
 
 pub mod airfoil;
 pub mod curve;
-
+pub mod safety;
 pub mod trim;
 
 use std::path::{Path, PathBuf};

@@ -31,6 +31,7 @@ pub mod format;
 pub mod output;
 pub mod overrides;
 pub mod presets;
+pub mod safety;
 pub mod source;
 pub mod steady;
 

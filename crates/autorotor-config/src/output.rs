@@ -33,6 +33,7 @@ use autorotor_core::simulate::{AzimuthCrossing, Extreme, Record, Recorder, Summa
 use serde::Serialize;
 
 use crate::format::csv_num;
+use crate::safety::SafetyJson;
 
 /// Below this tip speed (m/s) the coefficients are left empty.
 const MIN_TIP_SPEED_M_S: f64 = 1e-9;
@@ -479,6 +480,8 @@ struct SummaryJson<'a> {
     initial_state: StateJson,
     final_state: StateJson,
     final_coefficients: FinalCoefficients,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    safety: Option<&'a SafetyJson>,
 }
 
 /// What `summary.json` needs beyond the core's [`Summary`].
@@ -490,6 +493,8 @@ pub struct SummaryInput<'a> {
     pub history_rows: usize,
     pub azimuth_crossings: usize,
     pub last: Option<Derived>,
+    /// The run's safety metrics and verdict (docs/theory.md §18).
+    pub safety: Option<SafetyJson>,
 }
 
 /// The run summary as pretty-printed JSON (no wall-clock times, so the same
@@ -546,6 +551,7 @@ pub fn summary_json(s: &Summary, input: &SummaryInput) -> String {
             mu: last.mu,
             inflow_ratio: last.inflow_ratio,
         },
+        safety: input.safety.as_ref(),
     };
     let mut text = serde_json::to_string_pretty(&json).unwrap_or_else(|e| {
         // Serialising these plain structs cannot fail; keep a valid file anyway.
@@ -567,6 +573,8 @@ pub fn incomplete_summary_json(stopped: &str, input: &SummaryInput) -> String {
         stopped: &'a str,
         history_rows: usize,
         azimuth_crossings: usize,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        safety: Option<&'a SafetyJson>,
     }
     let json = Stopped {
         autorotor_version: env!("CARGO_PKG_VERSION"),
@@ -576,6 +584,7 @@ pub fn incomplete_summary_json(stopped: &str, input: &SummaryInput) -> String {
         stopped,
         history_rows: input.history_rows,
         azimuth_crossings: input.azimuth_crossings,
+        safety: input.safety.as_ref(),
     };
     let mut text =
         serde_json::to_string_pretty(&json).unwrap_or_else(|_| "{\"complete\": false}".to_string());

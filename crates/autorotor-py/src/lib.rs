@@ -23,7 +23,7 @@ use autorotor_config::steady::trim::{SolvedInput, TrimFile};
 use autorotor_config::steady::SteadyInputs;
 use autorotor_config::{build, load_text, overrides, steady, Loaded, Purpose};
 use autorotor_core::steady::equilibria::TrimInput;
-use autorotor_report::run::run_in_memory;
+use autorotor_report::run::{run_in_memory, Judging};
 use autorotor_report::sweep::grid::{Axis, Shard};
 use autorotor_report::sweep::part::Part;
 use autorotor_report::sweep::{Analysis, ArgNames, Source as SweepSource, MAX_JOBS};
@@ -225,7 +225,7 @@ fn simulate<'py>(
         .detach(move || -> Result<Simulated, AppError> {
             let loaded = src.load(Purpose::Simulate)?;
             let setup = build::build(&loaded.resolved, &loaded.src)?;
-            let run = run_in_memory(&setup, &loaded.resolved);
+            let run = run_in_memory(&setup, &loaded.resolved, Judging::default());
             let n = run.channels.len();
             let mut columns = vec![Vec::with_capacity(run.rows.len()); n];
             for row in &run.rows {

@@ -10,7 +10,10 @@
 
 use std::path::{Path, PathBuf};
 
-use autorotor_core::simulate::{simulate, Summary};
+use autorotor_config::safety::{hump_at, revolutions_csv, Safety};
+use autorotor_config::steady::SteadySetup;
+use autorotor_core::safety::SafetyMonitor;
+use autorotor_core::simulate::{simulate, Both, SimulationError, Summary};
 
 use crate::config::build::RunSetup;
 use crate::config::Resolved;
@@ -26,6 +29,7 @@ pub const HISTORY_CSV: &str = "history.csv";
 pub const AZIMUTH_CSV: &str = "azimuth.csv";
 pub const SUMMARY_JSON: &str = "summary.json";
 pub const RESOLVED_TOML: &str = "config.resolved.toml";
+pub const REVOLUTIONS_CSV: &str = "revolutions.csv";
 
 /// A finished run.
 pub struct Outcome {
@@ -33,8 +37,34 @@ pub struct Outcome {
     pub history_rows: usize,
     pub azimuth_crossings: usize,
     pub last: Option<Derived>,
+    /// The safety metrics and verdict (docs/theory.md §18).
+    pub safety: Safety,
     /// The files written, in order.
     pub files: Vec<PathBuf>,
+}
+
+/// How a run is judged: its limits and rules are in its setup; `hump`
+/// (the steady setup of the same configuration) adds the hump speed at the
+/// run's final inputs to the verdict (`autorotor safety`).
+#[derive(Clone, Copy, Default)]
+pub struct Judging<'a> {
+    pub hump: Option<&'a SteadySetup>,
+}
+
+/// The safety of a run that ended with `result`, from its monitor.
+fn judge(
+    setup: &RunSetup,
+    monitor: SafetyMonitor,
+    result: &Result<Summary, SimulationError>,
+    judging: Judging,
+) -> Safety {
+    let metrics = monitor.finish();
+    let stopped = result.as_ref().err().map(|e| e.to_string());
+    let hump = match (judging.hump, &metrics.final_inputs, &stopped) {
+        (Some(steady), Some(inputs), None) => hump_at(steady, inputs),
+        _ => None,
+    };
+    Safety::judge(metrics, &setup.rules, hump, stopped.as_deref())
 }
 
 /// Run `setup` and write the four output files into `out_dir` (created if
@@ -44,10 +74,33 @@ pub struct Outcome {
 /// and says `"complete": true`. A run stopped by a numerical failure keeps
 /// what it wrote and its `summary.json` says `"complete": false` and why; an
 /// interrupted run (SIGINT/SIGTERM) leaves none of the three.
-pub fn run(setup: RunSetup, resolved: &Resolved, out_dir: &Path) -> Result<Outcome, AppError> {
+pub fn run(
+    setup: RunSetup,
+    resolved: &Resolved,
+    out_dir: &Path,
+    judging: Judging,
+) -> Result<Outcome, AppError> {
+    run_judged(setup, resolved, out_dir, judging)?.map_err(|s| AppError::Simulation(s.error))
+}
+
+/// A run stopped by a numerical failure, and how far it got.
+pub struct Stopped {
+    pub error: SimulationError,
+    /// The safety of the run up to where it stopped (unsafe: it stopped).
+    pub safety: Safety,
+}
+
+/// [`run`], keeping the safety of a stopped run: the outer error is an
+/// I/O failure, the inner one a run the core stopped (its files written).
+pub fn run_judged(
+    setup: RunSetup,
+    resolved: &Resolved,
+    out_dir: &Path,
+    judging: Judging,
+) -> Result<Result<Outcome, Stopped>, AppError> {
     files::ensure_dir(out_dir)?;
     // Outputs left by an earlier run must not outlive a failed or interrupted one.
-    for name in [SUMMARY_JSON, HISTORY_CSV, AZIMUTH_CSV] {
+    for name in [SUMMARY_JSON, HISTORY_CSV, AZIMUTH_CSV, REVOLUTIONS_CSV] {
         files::remove_stale(out_dir, name)?;
     }
     let resolved_path = files::write(out_dir, RESOLVED_TOML, &resolved.to_toml())?;
@@ -64,13 +117,17 @@ pub fn run(setup: RunSetup, resolved: &Resolved, out_dir: &Path) -> Result<Outco
         azimuth.create()?,
     )
     .map_err(|e| AppError::io(format!("cannot write {}", history_path.display()), e))?;
-    let result = simulate_into(&setup, &mut recorder);
+    let mut monitor = SafetyMonitor::new(&setup.model, setup.limits, &setup.rules);
+    let result = simulate_into(&setup, &mut Both(&mut recorder, &mut monitor));
+    let safety = judge(&setup, monitor, &result, judging);
     recorder
         .finish()
         .map_err(|e| AppError::io(format!("cannot write {}", history_path.display()), e))?;
     let mut outputs = Outputs::new();
     let history_path = outputs.commit(history)?;
     let azimuth_path = outputs.commit(azimuth)?;
+    let revolutions_path =
+        outputs.write(out_dir, REVOLUTIONS_CSV, &revolutions_csv(&safety.metrics))?;
     let input = SummaryInput {
         preset: resolved.preset.as_deref(),
         blades: resolved.rotor.blades,
@@ -78,6 +135,7 @@ pub fn run(setup: RunSetup, resolved: &Resolved, out_dir: &Path) -> Result<Outco
         history_rows: recorder.rows,
         azimuth_crossings: recorder.crossings,
         last: recorder.last,
+        safety: Some(safety.to_json(judging.hump.is_some())),
     };
     let summary = match result {
         Ok(s) => s,
@@ -86,27 +144,34 @@ pub fn run(setup: RunSetup, resolved: &Resolved, out_dir: &Path) -> Result<Outco
             let json = incomplete_summary_json(&e.to_string(), &input);
             outputs.write(out_dir, SUMMARY_JSON, &json)?;
             outputs.finish();
-            return Err(AppError::Simulation(e));
+            return Ok(Err(Stopped { error: e, safety }));
         }
     };
 
     let json = summary_json(&summary, &input);
     let summary_path = outputs.write(out_dir, SUMMARY_JSON, &json)?;
     outputs.finish();
-    Ok(Outcome {
+    Ok(Ok(Outcome {
         summary,
         history_rows: recorder.rows,
         azimuth_crossings: recorder.crossings,
         last: recorder.last,
-        files: vec![history_path, azimuth_path, summary_path, resolved_path],
-    })
+        safety,
+        files: vec![
+            history_path,
+            azimuth_path,
+            revolutions_path,
+            summary_path,
+            resolved_path,
+        ],
+    }))
 }
 
 /// The simulation of `setup`, recorded by `recorder`.
 fn simulate_into(
     setup: &RunSetup,
-    recorder: &mut impl autorotor_core::simulate::Recorder,
-) -> Result<Summary, autorotor_core::simulate::SimulationError> {
+    recorder: &mut dyn autorotor_core::simulate::Recorder,
+) -> Result<Summary, SimulationError> {
     simulate(
         &setup.model,
         &setup.maneuver,
@@ -137,16 +202,20 @@ pub struct MemoryRun {
     /// stopped).
     pub summary_json: String,
     /// Why the run stopped early (a numerical failure), if it did.
-    pub stopped: Option<autorotor_core::simulate::SimulationError>,
+    pub stopped: Option<SimulationError>,
+    /// The safety metrics and verdict.
+    pub safety: Safety,
 }
 
 /// Run `setup` without writing files: the same numbers as [`run`]'s
 /// history.csv, azimuth.csv and summary.json (the Python package's
 /// `simulate`). A numerical failure is not an error here: the history up to
 /// it is returned with `stopped` set.
-pub fn run_in_memory(setup: &RunSetup, resolved: &Resolved) -> MemoryRun {
+pub fn run_in_memory(setup: &RunSetup, resolved: &Resolved, judging: Judging) -> MemoryRun {
     let mut recorder = MemoryRecorder::new(setup.model.clone(), Some(degree_inputs(resolved)));
-    let result = simulate_into(setup, &mut recorder);
+    let mut monitor = SafetyMonitor::new(&setup.model, setup.limits, &setup.rules);
+    let result = simulate_into(setup, &mut Both(&mut recorder, &mut monitor));
+    let safety = judge(setup, monitor, &result, judging);
     let input = SummaryInput {
         preset: resolved.preset.as_deref(),
         blades: resolved.rotor.blades,
@@ -154,6 +223,7 @@ pub fn run_in_memory(setup: &RunSetup, resolved: &Resolved) -> MemoryRun {
         history_rows: recorder.rows.len(),
         azimuth_crossings: recorder.crossings.len(),
         last: recorder.last,
+        safety: Some(safety.to_json(judging.hump.is_some())),
     };
     let (summary_json, stopped) = match result {
         Ok(s) => (summary_json(&s, &input), None),
@@ -165,5 +235,6 @@ pub fn run_in_memory(setup: &RunSetup, resolved: &Resolved) -> MemoryRun {
         crossings: recorder.crossings,
         summary_json,
         stopped,
+        safety,
     }
 }

@@ -13,6 +13,7 @@ use autorotor_core::model::atmosphere::Atmosphere;
 use autorotor_core::model::rotor::Rotor;
 use autorotor_core::model::units::{deg_to_rad, rpm_to_rad_s, G0_M_S2};
 use autorotor_core::rotor_system::{Maneuver, ModelOptions, RotorModel};
+use autorotor_core::safety::{SafetyLimits, SafetyRules};
 use autorotor_core::schedule::Schedule;
 use autorotor_core::simulate::{InitialConditions, SimulationSpec};
 use miette::NamedSource;
@@ -34,6 +35,10 @@ pub struct RunSetup {
     pub init: InitialConditions,
     pub spec: SimulationSpec,
     pub estimate: StepEstimate,
+    /// `[limits]` and `[aircraft]` in SI, for the run's safety metrics.
+    pub limits: SafetyLimits,
+    /// `[safety]`: the verdict's thresholds.
+    pub rules: SafetyRules,
 }
 
 /// Steps the run will take, estimated at the initial rotor speed.
@@ -224,7 +229,30 @@ pub fn build(res: &Resolved, src: &ConfigSource) -> Result<RunSetup, ConfigError
         init,
         spec,
         estimate,
+        limits: safety_limits(res),
+        rules: safety_rules(res),
     })
+}
+
+/// `[limits]` and the aircraft's mass in SI (docs/theory.md §18).
+pub fn safety_limits(res: &Resolved) -> SafetyLimits {
+    let l = &res.limits;
+    SafetyLimits {
+        min_rotor_speed_rad_s: l.min_rotor_speed_rpm.map(rpm_to_rad_s),
+        max_rotor_speed_rad_s: l.max_rotor_speed_rpm.map(rpm_to_rad_s),
+        clearance_flap_rad: l.clearance_flap_deg.map(deg_to_rad),
+        aircraft_mass_kg: res.aircraft.as_ref().map(|a| a.mass_kg),
+    }
+}
+
+/// `[safety]` in SI.
+pub fn safety_rules(res: &Resolved) -> SafetyRules {
+    let s = &res.safety;
+    SafetyRules {
+        marginal_rotor_speed_fraction: s.marginal_rotor_speed_fraction,
+        marginal_flap_margin_rad: deg_to_rad(s.marginal_flap_margin_deg),
+        recovery_fraction: s.recovery_fraction,
+    }
 }
 
 /// Steps of settling (as the core counts them) and of the run at Ω0.

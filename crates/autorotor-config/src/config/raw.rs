@@ -42,6 +42,28 @@ pub struct RawConfig {
     pub equilibria: RawEquilibria,
     #[serde(default)]
     pub aircraft: RawAircraft,
+    #[serde(default)]
+    pub limits: RawLimits,
+    #[serde(default)]
+    pub safety: RawSafety,
+}
+
+/// `[limits]`: the rotor's and the aircraft's limits a run is judged against.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawLimits {
+    pub min_rotor_speed_rpm: Option<f64>,
+    pub max_rotor_speed_rpm: Option<f64>,
+    pub clearance_flap_deg: Option<f64>,
+}
+
+/// `[safety]`: the thresholds of the verdict's rules.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSafety {
+    pub marginal_rotor_speed_fraction: Option<f64>,
+    pub marginal_flap_margin_deg: Option<f64>,
+    pub recovery_fraction: Option<f64>,
 }
 
 /// `[aircraft]`: what the rotor carries (for `trim --load-factor`).

@@ -36,6 +36,43 @@ pub struct Resolved {
     pub equilibria: Option<EquilibriaCfg>,
     /// `[aircraft]`, when the file gives it.
     pub aircraft: Option<AircraftCfg>,
+    /// `[limits]`: each limit only when the file gives it.
+    pub limits: LimitsCfg,
+    /// `[safety]`: the verdict's thresholds, defaults filled in.
+    pub safety: SafetyCfg,
+}
+
+/// `[limits]`: the limits a run is judged against (docs/theory.md §18).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LimitsCfg {
+    /// Lowest allowed rotor speed, rpm.
+    pub min_rotor_speed_rpm: Option<f64>,
+    /// Highest allowed rotor speed, rpm.
+    pub max_rotor_speed_rpm: Option<f64>,
+    /// Lowest flap angle of a blade passing ψ = 0° (over the tail and the
+    /// propeller) before it strikes them, deg.
+    pub clearance_flap_deg: Option<f64>,
+}
+
+/// `[safety]`: the thresholds of the verdict's rules (docs/theory.md §18.2).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SafetyCfg {
+    /// A rotor speed within this fraction of a limit is marginal.
+    pub marginal_rotor_speed_fraction: f64,
+    /// A blade within this of a stop or of the clearance is marginal, deg.
+    pub marginal_flap_margin_deg: f64,
+    /// Recovered: back above this fraction of the initial rotor speed.
+    pub recovery_fraction: f64,
+}
+
+impl Default for SafetyCfg {
+    fn default() -> Self {
+        SafetyCfg {
+            marginal_rotor_speed_fraction: 0.05,
+            marginal_flap_margin_deg: 2.0,
+            recovery_fraction: 0.95,
+        }
+    }
 }
 
 /// `[aircraft]`: the aircraft the rotor carries.
@@ -596,6 +633,27 @@ impl Resolved {
             w.table("aircraft");
             w.float("mass_kg", a.mass_kg);
         }
+        let l = &self.limits;
+        if *l != LimitsCfg::default() {
+            w.table("limits");
+            for (key, v) in [
+                ("min_rotor_speed_rpm", l.min_rotor_speed_rpm),
+                ("max_rotor_speed_rpm", l.max_rotor_speed_rpm),
+                ("clearance_flap_deg", l.clearance_flap_deg),
+            ] {
+                if let Some(v) = v {
+                    w.float(key, v);
+                }
+            }
+        }
+        let s = &self.safety;
+        w.table("safety");
+        w.float(
+            "marginal_rotor_speed_fraction",
+            s.marginal_rotor_speed_fraction,
+        );
+        w.float("marginal_flap_margin_deg", s.marginal_flap_margin_deg);
+        w.float("recovery_fraction", s.recovery_fraction);
         w.out
     }
 }

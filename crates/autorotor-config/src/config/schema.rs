@@ -110,7 +110,13 @@ pub const KEYS: &[KeyInfo] = &[
     k("equilibria.max_rotor_speed_rpm", "highest rotor speed of the torque-curve scan and the autorotation search", "rpm", "> equilibria.min_rotor_speed_rpm, with tip speed ≤ 1500 m/s", "2 × |initial rotor speed|, at most the tip-speed limit"),
     k("equilibria.points", "rotor speeds of the scan, evenly spaced from min to max", "", "an integer 3 to 2000", "40"),
     k("equilibria.release_rotor_speed_rpm", "rotor speed at which a spun-up rotor is released (hump, minimum shaft angle)", "rpm", "> 0, with tip speed ≤ 1500 m/s", "|initial rotor speed|"),
-    k("aircraft.mass_kg", "mass of the whole aircraft m; its weight m·g0 times the load factor is the rotor lift that `trim --load-factor` solves for", "kg", "> 0 and ≤ 100000 kg", "none (needed only by `trim --load-factor`)"),
+    k("aircraft.mass_kg", "mass of the whole aircraft m; its weight m·g0 times the load factor is the rotor lift that `trim --load-factor` solves for", "kg", "> 0 and ≤ 100000 kg", "none (needed only by `trim --load-factor` and the load factor of a run's safety metrics)"),
+    k("limits.min_rotor_speed_rpm", "lowest allowed rotor speed (the paper's Table 1 \"minimum rotor rpm\": below it the blades flap too far when the load comes back); a run below it is unsafe", "rpm", "> 0, with tip speed ≤ 1500 m/s, and < limits.max_rotor_speed_rpm", "none (not checked)"),
+    k("limits.max_rotor_speed_rpm", "highest allowed rotor speed (Table 1 \"maximum rotor rpm\", a centrifugal-load limit); a run above it is unsafe", "rpm", "> 0, with tip speed ≤ 1500 m/s", "none (not checked)"),
+    k("limits.clearance_flap_deg", "lowest flap angle a blade may have as it passes ψ = 0° (downwind, over the tail and the pusher propeller) before it strikes them; negative below the hub plane", "deg", "> −90° and < 90°", "none (not checked)"),
+    k("safety.marginal_rotor_speed_fraction", "a run whose rotor speed comes within this fraction of a limit is marginal", "", "≥ 0 and ≤ 0.5", "0.05"),
+    k("safety.marginal_flap_margin_deg", "a run whose blades (or teeter beam) come within this angle of a stop, or of the clearance, is marginal", "deg", "≥ 0° and ≤ 30°", "2"),
+    k("safety.recovery_fraction", "the rotor has recovered when its speed is back above this fraction of the initial speed; not recovered by the end of the run is marginal", "", "> 0 and ≤ 1", "0.95"),
 ];
 
 /// What kind of value a key takes (`sweep` overrides keys with numbers).

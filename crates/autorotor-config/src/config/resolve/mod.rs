@@ -27,7 +27,7 @@ use autorotor_core::model::presets::{self, Preset};
 use autorotor_core::model::units::{deg_to_rad, rad_to_deg};
 
 use super::raw::RawConfig;
-use super::resolved::{AircraftCfg, ParametricCfg, Resolved, RotorCfg};
+use super::resolved::{AircraftCfg, LimitsCfg, ParametricCfg, Resolved, RotorCfg, SafetyCfg};
 use super::schema::{self, describe};
 use super::Purpose;
 use crate::error::ConfigError;
@@ -164,6 +164,8 @@ pub fn resolve(
     rotor.teeter = r.teeter(&rotor, &initial, &numerics)?;
     let equilibria = r.equilibria(&rotor, &initial)?;
     let aircraft = r.aircraft()?;
+    let limits = r.limits(&rotor)?;
+    let safety = r.safety()?;
     Ok(Resolved {
         preset: r.preset.as_ref().map(|p| p.name.to_string()),
         rotor,
@@ -175,6 +177,8 @@ pub fn resolve(
         maneuver,
         equilibria,
         aircraft,
+        limits,
+        safety,
     })
 }
 
@@ -195,6 +199,82 @@ impl Resolver<'_> {
             &format!("> 0 kg and ≤ {AIRCRAFT_MASS_LIMIT_KG} kg"),
         )?;
         Ok(Some(AircraftCfg { mass_kg }))
+    }
+
+    /// `[limits]`: each given limit checked; the minimum below the maximum.
+    fn limits(&self, rotor: &RotorCfg) -> Res<LimitsCfg> {
+        let l = &self.raw.limits;
+        for (key, v) in [
+            ("limits.min_rotor_speed_rpm", l.min_rotor_speed_rpm),
+            ("limits.max_rotor_speed_rpm", l.max_rotor_speed_rpm),
+        ] {
+            if let Some(v) = v {
+                self.check(
+                    key,
+                    v,
+                    v > 0.0 && limits::rotor_speed_ok(v, rotor.radius_m),
+                    &format!("> 0 rpm, with {}", limits::tip_speed_range(rotor.radius_m)),
+                )?;
+            }
+        }
+        if let (Some(lo), Some(hi)) = (l.min_rotor_speed_rpm, l.max_rotor_speed_rpm) {
+            self.check_rel(
+                "limits.min_rotor_speed_rpm",
+                &["limits.max_rotor_speed_rpm"],
+                lo,
+                lo < hi,
+                &format!("< limits.max_rotor_speed_rpm = {hi} rpm"),
+            )?;
+        }
+        if let Some(c) = l.clearance_flap_deg {
+            self.check(
+                "limits.clearance_flap_deg",
+                c,
+                c > -90.0 && c < 90.0,
+                "> −90° and < 90°",
+            )?;
+        }
+        Ok(LimitsCfg {
+            min_rotor_speed_rpm: l.min_rotor_speed_rpm,
+            max_rotor_speed_rpm: l.max_rotor_speed_rpm,
+            clearance_flap_deg: l.clearance_flap_deg,
+        })
+    }
+
+    /// `[safety]`: the verdict's thresholds, defaults where absent.
+    fn safety(&self) -> Res<SafetyCfg> {
+        let s = &self.raw.safety;
+        let d = SafetyCfg::default();
+        let fraction = s
+            .marginal_rotor_speed_fraction
+            .unwrap_or(d.marginal_rotor_speed_fraction);
+        self.check(
+            "safety.marginal_rotor_speed_fraction",
+            fraction,
+            (0.0..=0.5).contains(&fraction),
+            "≥ 0 and ≤ 0.5",
+        )?;
+        let flap = s
+            .marginal_flap_margin_deg
+            .unwrap_or(d.marginal_flap_margin_deg);
+        self.check(
+            "safety.marginal_flap_margin_deg",
+            flap,
+            (0.0..=30.0).contains(&flap),
+            "≥ 0° and ≤ 30°",
+        )?;
+        let recovery = s.recovery_fraction.unwrap_or(d.recovery_fraction);
+        self.check(
+            "safety.recovery_fraction",
+            recovery,
+            recovery > 0.0 && recovery <= 1.0,
+            "> 0 and ≤ 1",
+        )?;
+        Ok(SafetyCfg {
+            marginal_rotor_speed_fraction: fraction,
+            marginal_flap_margin_deg: flap,
+            recovery_fraction: recovery,
+        })
     }
 }
 

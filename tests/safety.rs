@@ -1,0 +1,297 @@
+//! `autorotor safety` and the `safety` section of `summary.json`, run
+//! through the real binary (docs/theory.md §18): stop contacts against the
+//! run's own history, rotor-speed margins against hand computations from
+//! history.csv, the hump rule against `autorotor hump`, and bad limits.
+
+use std::fs;
+use std::path::Path;
+
+use tempfile::TempDir;
+
+mod common;
+use common::*;
+
+/// The 30 ft prototype through the Fig-14-like dip (4° → −4° → 4°), with a
+/// droop stop at −1° that the deepest part of the dip reaches, limits of
+/// 340–480 rpm, every step in history.csv, and a coarse hump scan.
+const DIP_WITH_STOPS: &str = r#"
+preset = "prototype-30ft"
+
+[rotor]
+flap_stop_up_deg = 25.0
+flap_stop_down_deg = -1.0
+
+[airfoil]
+kind = "parametric"
+
+[numerics]
+settle_revs = 10
+output_every_steps = 1
+
+[initial]
+rotor_speed_rpm = 380.0
+
+[maneuver]
+duration_s = 6.0
+airspeed_m_s = 36.48
+collective_deg = 6.0
+shaft_angle_deg = { dip = { base = 4.0, depth = 8.0, start_s = 0.5, down_s = 2.0, hold_s = 0.0, up_s = 2.0 } }
+
+[limits]
+min_rotor_speed_rpm = 340.0
+max_rotor_speed_rpm = 480.0
+
+[aircraft]
+mass_kg = 1000.0
+
+[equilibria]
+min_rotor_speed_rpm = 200.0
+max_rotor_speed_rpm = 500.0
+points = 10
+"#;
+
+/// The 6 ft rotor at the Fig. 11/12 conditions, started at 150 rpm: below
+/// its hump speed (about 253 rpm), at constant inputs.
+const SIX_FT_BELOW_HUMP: &str = r#"
+preset = "lock-townend-6ft"
+
+[numerics]
+step_deg = 2.0
+
+[initial]
+rotor_speed_rpm = 150.0
+
+[maneuver]
+duration_s = 3.0
+airspeed_m_s = 9.7536
+shaft_angle_deg = 17.5
+collective_deg = 3.0
+
+[equilibria]
+min_rotor_speed_rpm = 100.0
+max_rotor_speed_rpm = 800.0
+points = 8
+"#;
+
+fn json(text: &str) -> serde_json::Value {
+    serde_json::from_str(text).unwrap_or_else(|e| panic!("{e}: {text}"))
+}
+
+fn num(v: &serde_json::Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+/// history.csv as columns by name.
+fn history(out: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = fs::read_to_string(out.join("history.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| {
+            l.split(',')
+                .map(|c| c.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+    (header, rows)
+}
+
+fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
+    let i = header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("{name}"));
+    rows.iter().map(|r| r[i]).collect()
+}
+
+#[test]
+fn a_run_onto_a_stop_is_unsafe_and_names_the_blade_and_the_time() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "dip.toml", DIP_WITH_STOPS);
+    let out = tmp.path().join("out");
+    let o = simulate(&config, &out);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("safety (hump speed not checked"),
+        "{}",
+        stdout(&o)
+    );
+    let summary = json(&fs::read_to_string(out.join("summary.json")).unwrap());
+    let s = &summary["safety"];
+    assert_eq!(s["verdict"], "unsafe", "{s}");
+    assert_eq!(s["findings"][0]["rule"], "stop_contact");
+    assert_eq!(s["hump_checked"], false);
+    let contacts = s["contacts"].as_array().unwrap();
+    assert!(!contacts.is_empty());
+
+    // Each contact against the history (every step is a row): the blade's
+    // flap angle is beyond −1° from the first row after the start to the
+    // last row before the end, and not at the rows around them.
+    let (header, rows) = history(&out);
+    let t = column(&header, &rows, "t_s");
+    for c in contacts {
+        assert_eq!(c["stop"], "flap_down", "{c}");
+        let blade = c["blade"].as_u64().unwrap();
+        let beta = column(&header, &rows, &format!("beta_{blade}_deg"));
+        let (start, end) = (num(&c["start_t_s"]), num(&c["end_t_s"]));
+        let first = t.iter().position(|&x| x >= start).unwrap();
+        let last = t.iter().rposition(|&x| x < end).unwrap();
+        assert!(first <= last, "{c}");
+        assert!(
+            beta[first - 1] >= -1.0,
+            "blade {blade} was already on the stop: {c}"
+        );
+        assert!(beta[first..=last].iter().all(|&b| b < -1.0), "{c}");
+        assert!(
+            beta[last + 1] >= -1.0,
+            "blade {blade} still on the stop: {c}"
+        );
+        assert!((num(&c["duration_s"]) - (end - start)).abs() < 1e-12);
+        assert!(num(&c["peak_moment_nm"]) > 0.0);
+        let peak = beta[first..=last]
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            (num(&c["peak_angle_deg"]) - peak).abs() < 1e-9,
+            "{c} {peak}"
+        );
+    }
+    // Every excursion of every blade beyond the stop is one contact.
+    let excursions: usize = (1..=3)
+        .map(|n| {
+            let beta = column(&header, &rows, &format!("beta_{n}_deg"));
+            beta.windows(2)
+                .filter(|w| w[0] >= -1.0 && w[1] < -1.0)
+                .count()
+        })
+        .sum();
+    assert_eq!(contacts.len(), excursions);
+
+    // Rotor-speed margins by hand from the same history.
+    let rpm = column(&header, &rows, "rotor_speed_rpm");
+    let min = rpm.iter().copied().fold(f64::INFINITY, f64::min);
+    let max = rpm.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let r = &s["rotor_speed"];
+    assert!((num(&r["min_rpm"]) - min).abs() < 1e-9, "{r}");
+    assert!(
+        (num(&r["min_margin_rpm"]) - (min - 340.0)).abs() < 1e-9,
+        "{r}"
+    );
+    assert!(
+        (num(&r["max_margin_rpm"]) - (480.0 - max)).abs() < 1e-9,
+        "{r}"
+    );
+    assert_eq!(s["findings"][1]["rule"], "below_min_rotor_speed", "{s}");
+    // The load factor from the lift column and the aircraft's weight.
+    let lift = column(&header, &rows, "lift_n");
+    let n_min = lift.iter().copied().fold(f64::INFINITY, f64::min) / (1000.0 * 9.80665);
+    assert!(
+        (num(&s["load_factor"]["min"]) - n_min).abs() < 1e-9,
+        "{}",
+        s["load_factor"]
+    );
+
+    // revolutions.csv: complete revolutions of blade 1, each about 2π/Ω long.
+    let revs = fs::read_to_string(out.join("revolutions.csv")).unwrap();
+    let lines: Vec<&str> = revs.lines().collect();
+    assert!(lines[0].starts_with("revolution,start_t_s,end_t_s,rotor_speed_rpm"));
+    assert_eq!(lines.len() - 1, s["revolutions"].as_u64().unwrap() as usize);
+    for l in &lines[1..] {
+        let c: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+        let period = 60.0 / c[3];
+        assert!(((c[2] - c[1]) / period - 1.0).abs() < 0.01, "{l}");
+    }
+
+    // `autorotor safety --json` judges the same run (and checks the hump).
+    let o = autorotor(&["safety", path_str(&config), "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let j = json(&stdout(&o));
+    assert_eq!(j["hump_checked"], true);
+    assert_eq!(j["contacts"], s["contacts"]);
+    assert_eq!(j["rotor_speed"], s["rotor_speed"]);
+    assert_eq!(j["verdict"], "unsafe");
+    // Deterministic.
+    let again = autorotor(&["safety", path_str(&config), "--json"]);
+    assert_eq!(stdout(&again), stdout(&o));
+}
+
+#[test]
+fn a_rotor_below_its_hump_speed_at_constant_inputs_does_not_recover() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "six.toml", SIX_FT_BELOW_HUMP);
+    let o = autorotor(&["safety", path_str(&config), "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let j = json(&stdout(&o));
+    assert_eq!(j["verdict"], "unsafe", "{j}");
+    assert_eq!(j["findings"][0]["rule"], "no_recovery", "{j}");
+    // The hump speed is `autorotor hump`'s at the same (constant) inputs.
+    let out = tmp.path().join("hump");
+    let h = autorotor(&["hump", path_str(&config), "--out", path_str(&out)]);
+    assert_eq!(h.status.code(), Some(0), "{}", stderr(&h));
+    let hump = json(&fs::read_to_string(out.join("hump.json")).unwrap());
+    let expected = num(&hump["hump_speed_rpm"]);
+    assert!(
+        (num(&j["hump"]["hump_speed_rpm"]) - expected).abs() < 1e-9,
+        "{j}"
+    );
+    assert!(num(&j["rotor_speed"]["final_rpm"]) < 150.0);
+    assert!(num(&j["rotor_speed"]["final_rpm"]) < expected);
+    assert_eq!(j["recovery"]["recovery_time_s"], serde_json::Value::Null);
+    // The printed report leads with the verdict.
+    let o = autorotor(&["safety", path_str(&config)]);
+    let text = stdout(&o);
+    assert!(
+        text.starts_with("verdict: UNSAFE — the rotor ended at"),
+        "{text}"
+    );
+    assert!(
+        text.contains(&format!(
+            "hump speed at the final inputs: {expected:.1} rpm"
+        )),
+        "{text}"
+    );
+}
+
+#[test]
+fn bad_limits_are_refused_naming_the_key() {
+    let tmp = TempDir::new().unwrap();
+    for (extra, key, words) in [
+        (
+            "[limits]\nmin_rotor_speed_rpm = 400.0\nmax_rotor_speed_rpm = 300.0\n",
+            "limits.min_rotor_speed_rpm",
+            "< limits.max_rotor_speed_rpm",
+        ),
+        (
+            "[limits]\nmax_rotor_speed_rpm = -5.0\n",
+            "limits.max_rotor_speed_rpm",
+            "> 0 rpm",
+        ),
+        (
+            "[limits]\nclearance_flap_deg = 95.0\n",
+            "limits.clearance_flap_deg",
+            "< 90°",
+        ),
+        (
+            "[safety]\nrecovery_fraction = 1.5\n",
+            "safety.recovery_fraction",
+            "≤ 1",
+        ),
+        (
+            "[limits]\nmin_rotor_rpm = 300.0\n",
+            "min_rotor_rpm",
+            "unknown",
+        ),
+    ] {
+        let config = write(
+            tmp.path(),
+            "bad.toml",
+            &format!("{SIX_FT_BELOW_HUMP}\n{extra}"),
+        );
+        let o = autorotor(&["safety", path_str(&config)]);
+        assert_eq!(o.status.code(), Some(2), "{extra}: {}", stderr(&o));
+        let e = stderr_joined(&o);
+        assert!(e.contains(key), "{extra}: {e}");
+        assert!(e.contains(words), "{extra}: {e}");
+    }
+}
