@@ -29,7 +29,7 @@
 //!   torque curves, equilibria and their stability, hump speed,
 //!   autorotation trim ([`steady::equilibria`]); equilibria over the shaft
 //!   angle ([`steady::map`]: Fig. 9, Table 3; Table 3 as run, with the
-//!   tunnel ramp, §17).
+//!   tunnel ramp, §19).
 //! - [`oracle`]: closed-form reference results (§10) for tests and users.
 //! - [`validation`]: comparisons with measured data — [`validation::pca2`],
 //!   the PCA-2 autogiro's glides of NACA TR 475 (rotor rpm, lift, flapping),
@@ -44,6 +44,7 @@ pub mod model;
 pub mod names;
 pub mod numerics;
 pub mod oracle;
+pub mod pilot;
 pub mod rotor_system;
 pub mod safety;
 pub mod schedule;

@@ -527,6 +527,7 @@ pub fn simulate(
     let initial_state = x.clone();
     let mut t = 0.0;
     let recording = recorder.wants_records();
+    let closed_loop = source.closed_loop();
     step_state(recorder, &sys, t, &x, recording);
     let mut summary = Summary {
         steps: 0,
@@ -605,6 +606,10 @@ pub fn simulate(
         track_extremes(&mut summary, model, t, &x);
         let output = recording && (step % spec.output_every_steps.max(1) == 0 || t >= end);
         step_state(recorder, &sys, t, &x, output);
+        if closed_loop {
+            // The recorders fed the step back into the inputs.
+            sys.rhs(t, &x, &mut dx);
+        }
     }
     summary.steps = step;
     summary.final_time_s = t;

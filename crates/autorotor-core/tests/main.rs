@@ -12,6 +12,7 @@ mod lift;
 mod map;
 mod oracles;
 mod pca2;
+mod pilot;
 mod properties;
 mod safety;
 mod sanity;

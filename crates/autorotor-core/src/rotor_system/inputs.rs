@@ -60,6 +60,12 @@ impl Maneuver {
 pub trait InputSource: Sync {
     /// The inputs at time `t_s`, s.
     fn inputs(&self, t_s: f64) -> Inputs;
+    /// Whether the inputs depend on the run itself (a pilot fed back each
+    /// step's loads, [`crate::pilot`]): the driver then evaluates the start
+    /// of each step afresh after the recorders have seen the last one.
+    fn closed_loop(&self) -> bool {
+        false
+    }
 }
 
 impl InputSource for Maneuver {

@@ -603,7 +603,7 @@ pub fn minimum_shaft_angle_map(
 }
 
 /// The autorotation a rotor released at `omega_rad_s` (> 0; else none) reaches in `column`
-/// (docs/theory.md §17, "Release check")
+/// (docs/theory.md §19, "Release check")
 /// ([`MapColumn::release`]), checked against the sign of ⟨Q⟩ at the release
 /// speed itself: a rotor that must speed up to its target has ⟨Q⟩ > 0
 /// there, one that must slow down ⟨Q⟩ < 0. Where the scan missed a close

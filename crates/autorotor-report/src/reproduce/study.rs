@@ -1,4 +1,4 @@
-//! The model choices as a study (docs/theory.md §13–§17): what yawed flow,
+//! The model choices as a study (docs/theory.md §13–§16, §19): what yawed flow,
 //! the inflow model and the sections' surface state each do to Table 3, the
 //! PCA-2 glides of NACA TR 475 and the 30 ft rotor's pushovers (Figs 13–14);
 //! and Table 3 as the experiment was run, the tunnel speed ramped up after
