@@ -295,3 +295,165 @@ fn bad_limits_are_refused_naming_the_key() {
         assert!(e.contains(words), "{extra}: {e}");
     }
 }
+
+// ---- the load-factor pilot (docs/theory.md §20) ----------------------------
+
+/// The 30 ft rotor at 36.48 m/s and 4°, and a pilot asked for a pushover
+/// 1 → 0.2 → 1 g; `mass_kg` is filled in from `trim --rpm 380` (n = 1 at the start).
+const PILOTED: &str = r#"
+preset = "prototype-30ft"
+
+[airfoil]
+kind = "parametric"
+
+[numerics]
+settle_revs = 10
+
+[initial]
+rotor_speed_rpm = 380.0
+
+[maneuver]
+duration_s = 3.0
+airspeed_m_s = 36.48
+collective_deg = 6.0
+shaft_angle_deg = 4.0
+load_factor = { dip = { base = 1.0, depth = 0.8, start_s = 0.5, down_s = 0.3, hold_s = 1.0, up_s = 0.3 } }
+"#;
+
+#[test]
+fn a_pilot_flies_the_load_factor_it_is_asked_for() {
+    let tmp = TempDir::new().unwrap();
+    // The trim holds the shaft angle at its t = 0 value: its lift does not
+    // depend on the (required) mass.
+    let base = write(
+        tmp.path(),
+        "base.toml",
+        &format!("{PILOTED}\n[aircraft]\nmass_kg = 1000.0\n"),
+    );
+    let o = autorotor(&[
+        "trim",
+        path_str(&base),
+        "--rpm",
+        "380",
+        "--out",
+        path_str(&tmp.path().join("trim")),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let trim = json(&fs::read_to_string(tmp.path().join("trim/trim.json")).unwrap());
+    let lift = num(&trim["trim"]["lift_n"]);
+    let mass = lift / 9.80665;
+    let config = write(
+        tmp.path(),
+        "pilot.toml",
+        &format!("{PILOTED}\n[aircraft]\nmass_kg = {mass}\n"),
+    );
+    let out = tmp.path().join("out");
+    let o = simulate(&config, &out);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let revs = fs::read_to_string(out.join("revolutions.csv")).unwrap();
+    let n: Vec<f64> = revs
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(5).unwrap().parse().unwrap())
+        .collect();
+    // Trimmed at the start, unloaded towards 0.2 in the hold, back up after.
+    assert!((n[0] - 1.0).abs() < 0.01, "{n:?}");
+    let lowest = n.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(lowest < 0.35 && lowest > 0.0, "{n:?}");
+    assert!(*n.last().unwrap() > 0.8, "{n:?}");
+    // The pilot pushed the shaft forward: the history's shaft angle is the pilot's.
+    let (header, rows) = history(&out);
+    let shaft = column(&header, &rows, "shaft_angle_deg");
+    assert_eq!(shaft[0], 4.0);
+    assert!(shaft.iter().copied().fold(f64::INFINITY, f64::min) < -5.0);
+    let summary = json(&fs::read_to_string(out.join("summary.json")).unwrap());
+    let lf = &summary["safety"]["load_factor"];
+    assert!(
+        (num(&lf["revolution_mean_min"]) - lowest).abs() < 1e-12,
+        "{lf}"
+    );
+    // config.resolved.toml writes the pilot and reproduces the run.
+    let resolved = fs::read_to_string(out.join("config.resolved.toml")).unwrap();
+    assert!(resolved.contains("[pilot]\ngain_deg = 20.0"), "{resolved}");
+    let again = tmp.path().join("again");
+    let o = simulate(&write(tmp.path(), "resolved.toml", &resolved), &again);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    for f in ["history.csv", "revolutions.csv", "summary.json"] {
+        assert_eq!(
+            fs::read(out.join(f)).unwrap(),
+            fs::read(again.join(f)).unwrap(),
+            "{f}"
+        );
+    }
+}
+
+#[test]
+fn pilot_inputs_that_cannot_fly_are_refused_naming_the_key() {
+    let tmp = TempDir::new().unwrap();
+    let mass = "\n[aircraft]\nmass_kg = 1200.0\n";
+    for (text, key, words) in [
+        (
+            PILOTED.to_string(),
+            "aircraft.mass_kg",
+            "needs the aircraft's mass",
+        ),
+        (
+            PILOTED.replace(
+                "shaft_angle_deg = 4.0",
+                "shaft_angle_deg = { t_s = [0, 1], values = [4, 5] }",
+            ) + mass,
+            "maneuver.shaft_angle_deg",
+            "the pilot flies the shaft angle",
+        ),
+        (
+            PILOTED.replace("load_factor = {", "#load_factor = {")
+                + mass
+                + "\n[pilot]\ngain_deg = 5.0\n",
+            "pilot.gain_deg",
+            "there is no pilot",
+        ),
+        (
+            PILOTED.replace(
+                "airspeed_m_s = 36.48",
+                "airspeed_m_s = { t_s = [0, 1], values = [36, 40] }",
+            ) + mass
+                + "\n[pilot]\nflight_path = true\n",
+            "maneuver.airspeed_m_s",
+            "the airspeed follows the flight path",
+        ),
+        (
+            PILOTED.to_string() + mass + "\n[pilot]\nmin_shaft_angle_deg = 5.0\n",
+            "pilot.min_shaft_angle_deg",
+            "≤ maneuver.shaft_angle_deg",
+        ),
+        (
+            PILOTED.replace("depth = 0.8", "depth = 7.0") + mass,
+            "maneuver.load_factor.dip.depth",
+            "",
+        ),
+    ] {
+        let config = write(tmp.path(), "bad.toml", &text);
+        let o = autorotor(&["simulate", path_str(&config), "--dry-run"]);
+        assert_eq!(o.status.code(), Some(2), "{key}: {}", stderr(&o));
+        let e = stderr_joined(&o);
+        assert!(e.contains(key) && e.contains(words), "{key}: {e}");
+    }
+    // A sweep cannot see the pilot: it refuses its keys, saying why.
+    let config = write(tmp.path(), "ok.toml", &(PILOTED.to_string() + mass));
+    let o = autorotor(&[
+        "sweep",
+        path_str(&config),
+        "--param",
+        "pilot.gain_deg=10:20:10",
+        "--analysis",
+        "trim",
+        "--out",
+        path_str(&tmp.path().join("sweep")),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr_joined(&o).contains("the pilot flies only in a time simulation"),
+        "{}",
+        stderr(&o)
+    );
+}

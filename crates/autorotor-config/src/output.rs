@@ -167,7 +167,8 @@ pub fn derive(rec: &Record, model: &RotorModel) -> Derived {
 /// The angle inputs as the user gave them (degrees), sampled for the
 /// history so that a 6° collective reads `6`, not `6.000000000000001`.
 pub struct DegreeInputs {
-    pub shaft_angle_deg: Schedule,
+    /// `None` when the shaft angle is not a schedule (a pilot flies it).
+    pub shaft_angle_deg: Option<Schedule>,
     pub collective_deg: Schedule,
 }
 
@@ -186,16 +187,20 @@ pub fn history_values(
     let state = model.layout().view(x);
     let u = &rec.inputs;
     let omega = state.rotor_speed_rad_s();
-    let (shaft_deg, shaft_rate_deg_s, collective_deg) = match degrees {
-        Some(g) => {
-            let a = g.shaft_angle_deg.sample(rec.t_s);
-            (a.value, a.rate, g.collective_deg.sample(rec.t_s).value)
+    let schedule = degrees.and_then(|g| g.shaft_angle_deg.as_ref());
+    let (shaft_deg, shaft_rate_deg_s) = match schedule {
+        Some(s) => {
+            let a = s.sample(rec.t_s);
+            (a.value, a.rate)
         }
         None => (
             rad_to_deg(u.shaft_angle_rad),
             rad_to_deg(u.shaft_rate_rad_s),
-            rad_to_deg(u.collective_rad),
         ),
+    };
+    let collective_deg = match degrees {
+        Some(g) => g.collective_deg.sample(rec.t_s).value,
+        None => rad_to_deg(u.collective_rad),
     };
     let (v_s, v_c) = autorotor_core::rotor_system::induced_harmonics(model, u, x);
     let mut v = vec![

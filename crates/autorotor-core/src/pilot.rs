@@ -51,6 +51,33 @@ pub struct FlightPathState {
     pub path_angle_rad: f64,
 }
 
+/// What a pilot is asked to fly, from which a fresh [`LoadFactorPilot`] is
+/// made for each run (the pilot's state belongs to one run).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PilotSpec {
+    /// The load factor to fly, n(t).
+    pub target: Schedule,
+    /// The aircraft's mass, kg.
+    pub mass_kg: f64,
+    /// How the pilot flies.
+    pub gains: PilotGains,
+    /// Whether the airspeed follows the point-mass flight path.
+    pub flight_path: bool,
+}
+
+impl PilotSpec {
+    /// A pilot at the start of a run of `maneuver`.
+    pub fn pilot(&self, maneuver: &Maneuver) -> LoadFactorPilot {
+        LoadFactorPilot::new(
+            maneuver.clone(),
+            self.target.clone(),
+            self.mass_kg,
+            self.gains,
+            self.flight_path,
+        )
+    }
+}
+
 /// The pilot's state between steps.
 #[derive(Clone, Copy, Debug)]
 struct PilotState {

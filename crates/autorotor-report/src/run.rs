@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 
 use autorotor_config::safety::{hump_at, revolutions_csv, Safety};
 use autorotor_config::steady::SteadySetup;
+use autorotor_core::pilot::PilotFeedback;
 use autorotor_core::safety::SafetyMonitor;
 use autorotor_core::simulate::{simulate, Both, SimulationError, Summary};
 
@@ -167,25 +168,39 @@ pub fn run_judged(
     }))
 }
 
-/// The simulation of `setup`, recorded by `recorder`.
+/// The simulation of `setup`, recorded by `recorder`; flown by its pilot
+/// when it has one (docs/theory.md §20).
 fn simulate_into(
     setup: &RunSetup,
     recorder: &mut dyn autorotor_core::simulate::Recorder,
 ) -> Result<Summary, SimulationError> {
+    let Some(spec) = &setup.pilot else {
+        return simulate(
+            &setup.model,
+            &setup.maneuver,
+            &setup.init,
+            &setup.spec,
+            recorder,
+        );
+    };
+    let pilot = spec.pilot(&setup.maneuver);
+    let mut feedback = PilotFeedback(&pilot);
     simulate(
         &setup.model,
-        &setup.maneuver,
+        &pilot,
         &setup.init,
         &setup.spec,
-        recorder,
+        &mut Both(&mut feedback, recorder),
     )
 }
 
-/// The angle schedules in the user's degrees, as the history reports them.
+/// The angle schedules in the user's degrees, as the history reports them
+/// (no shaft-angle schedule with a pilot: the shaft angle is the pilot's).
 fn degree_inputs(resolved: &Resolved) -> DegreeInputs {
+    let m = &resolved.maneuver;
     DegreeInputs {
-        shaft_angle_deg: resolved.maneuver.shaft_angle_deg.clone(),
-        collective_deg: resolved.maneuver.collective_deg.clone(),
+        shaft_angle_deg: m.load_factor.is_none().then(|| m.shaft_angle_deg.clone()),
+        collective_deg: m.collective_deg.clone(),
     }
 }
 

@@ -12,6 +12,7 @@ use autorotor_core::airfoil::{
 use autorotor_core::model::atmosphere::Atmosphere;
 use autorotor_core::model::rotor::Rotor;
 use autorotor_core::model::units::{deg_to_rad, rpm_to_rad_s, G0_M_S2};
+use autorotor_core::pilot::{PilotGains, PilotSpec};
 use autorotor_core::rotor_system::{Maneuver, ModelOptions, RotorModel};
 use autorotor_core::safety::{SafetyLimits, SafetyRules};
 use autorotor_core::schedule::Schedule;
@@ -39,6 +40,10 @@ pub struct RunSetup {
     pub limits: SafetyLimits,
     /// `[safety]`: the verdict's thresholds.
     pub rules: SafetyRules,
+    /// The pilot flying `maneuver.load_factor`, if any (docs/theory.md §20):
+    /// the run's shaft angle (and with a flight path its airspeed) are then
+    /// the pilot's, from `maneuver`'s values at t = 0.
+    pub pilot: Option<PilotSpec>,
 }
 
 /// Steps the run will take, estimated at the initial rotor speed.
@@ -231,6 +236,32 @@ pub fn build(res: &Resolved, src: &ConfigSource) -> Result<RunSetup, ConfigError
         estimate,
         limits: safety_limits(res),
         rules: safety_rules(res),
+        pilot: pilot_spec(res),
+    })
+}
+
+/// The pilot of `maneuver.load_factor` and `[pilot]`, SI.
+pub fn pilot_spec(res: &Resolved) -> Option<PilotSpec> {
+    let (target, p) = (
+        res.maneuver.load_factor.as_ref()?,
+        res.maneuver.pilot.as_ref()?,
+    );
+    let mass_kg = res.aircraft.as_ref()?.mass_kg;
+    Some(PilotSpec {
+        target: target.clone(),
+        mass_kg,
+        gains: PilotGains {
+            proportional_rad: deg_to_rad(p.gain_deg),
+            integral_rad_s: deg_to_rad(p.integral_deg_s),
+            response_rad_s: 2.0 * PI * p.response_hz,
+            damping_ratio: p.damping_ratio,
+            feel_lag_s: p.feel_lag_s,
+            shaft_angle_range_rad: (
+                deg_to_rad(p.min_shaft_angle_deg),
+                deg_to_rad(p.max_shaft_angle_deg),
+            ),
+        },
+        flight_path: p.flight_path,
     })
 }
 

@@ -46,6 +46,8 @@ pub struct RawConfig {
     pub limits: RawLimits,
     #[serde(default)]
     pub safety: RawSafety,
+    #[serde(default)]
+    pub pilot: RawPilot,
 }
 
 /// `[limits]`: the rotor's and the aircraft's limits a run is judged against.
@@ -55,6 +57,20 @@ pub struct RawLimits {
     pub min_rotor_speed_rpm: Option<f64>,
     pub max_rotor_speed_rpm: Option<f64>,
     pub clearance_flap_deg: Option<f64>,
+}
+
+/// `[pilot]`: how the pilot flies `maneuver.load_factor`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPilot {
+    pub gain_deg: Option<f64>,
+    pub integral_deg_s: Option<f64>,
+    pub response_hz: Option<f64>,
+    pub damping_ratio: Option<f64>,
+    pub feel_lag_s: Option<f64>,
+    pub min_shaft_angle_deg: Option<f64>,
+    pub max_shaft_angle_deg: Option<f64>,
+    pub flight_path: Option<bool>,
 }
 
 /// `[safety]`: the thresholds of the verdict's rules.
@@ -251,6 +267,7 @@ pub struct RawManeuver {
     pub airspeed_m_s: Option<RawSchedule>,
     pub collective_deg: Option<RawSchedule>,
     pub external_torque_nm: Option<RawSchedule>,
+    pub load_factor: Option<RawSchedule>,
 }
 
 /// A manoeuvre input: a number (constant) or a table (`t_s`/`values`, or `dip`).

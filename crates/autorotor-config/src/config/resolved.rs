@@ -341,6 +341,45 @@ pub struct ManeuverCfg {
     pub airspeed_m_s: Schedule,
     pub collective_deg: Schedule,
     pub external_torque_nm: Schedule,
+    /// The load factor a pilot flies (docs/theory.md §20); with it the
+    /// shaft angle is the pilot's, starting from `shaft_angle_deg`.
+    pub load_factor: Option<Schedule>,
+    /// `[pilot]`, given when `load_factor` is.
+    pub pilot: Option<PilotCfg>,
+}
+
+/// `[pilot]`: the pilot's loop (docs/theory.md §20), user units.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PilotCfg {
+    /// Shaft-angle command per unit load-factor error, deg.
+    pub gain_deg: f64,
+    /// Its integral gain, deg/s per unit error.
+    pub integral_deg_s: f64,
+    /// Natural frequency of the shaft's pitch response, Hz.
+    pub response_hz: f64,
+    pub damping_ratio: f64,
+    /// Lag of the load factor the pilot feels, s.
+    pub feel_lag_s: f64,
+    /// The stick's range of shaft angle, deg.
+    pub min_shaft_angle_deg: f64,
+    pub max_shaft_angle_deg: f64,
+    /// The airspeed and path angle from the point-mass equations.
+    pub flight_path: bool,
+}
+
+impl Default for PilotCfg {
+    fn default() -> Self {
+        PilotCfg {
+            gain_deg: 20.0,
+            integral_deg_s: 80.0,
+            response_hz: 2.0,
+            damping_ratio: 0.7,
+            feel_lag_s: 0.1,
+            min_shaft_angle_deg: -30.0,
+            max_shaft_angle_deg: 30.0,
+            flight_path: false,
+        }
+    }
 }
 
 /// `[equilibria]`: rotor-speed range, scan points and release speed of the
@@ -621,6 +660,20 @@ impl Resolved {
         w.raw("airspeed_m_s", &schedule(&mv.airspeed_m_s));
         w.raw("collective_deg", &schedule(&mv.collective_deg));
         w.raw("external_torque_nm", &schedule(&mv.external_torque_nm));
+        if let Some(n) = &mv.load_factor {
+            w.raw("load_factor", &schedule(n));
+        }
+        if let Some(p) = &mv.pilot {
+            w.table("pilot");
+            w.float("gain_deg", p.gain_deg);
+            w.float("integral_deg_s", p.integral_deg_s);
+            w.float("response_hz", p.response_hz);
+            w.float("damping_ratio", p.damping_ratio);
+            w.float("feel_lag_s", p.feel_lag_s);
+            w.float("min_shaft_angle_deg", p.min_shaft_angle_deg);
+            w.float("max_shaft_angle_deg", p.max_shaft_angle_deg);
+            w.boolean("flight_path", p.flight_path);
+        }
 
         if let Some(e) = &self.equilibria {
             w.table("equilibria");

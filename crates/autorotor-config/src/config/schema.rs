@@ -106,6 +106,15 @@ pub const KEYS: &[KeyInfo] = &[
     k("maneuver.airspeed_m_s", "airspeed V(t)", "m/s", "≥ 0 and ≤ 1000 m/s, and V/(|Ω0|·R) ≤ 2 at a turning initial rotor speed (the schedule's highest V)", "required"),
     k("maneuver.collective_deg", "collective pitch θ0(t)", "deg", "> −90° and < 90°", "the preset's collective; required without a preset"),
     k("maneuver.external_torque_nm", "external shaft torque Q_ext(t), prerotator > 0, friction < 0", "N·m", "|Q_ext| ≤ 1e9 N·m", "0"),
+    k("maneuver.load_factor", "load factor n(t) a pilot flies (docs/theory.md §20): given, the shaft angle is the pilot's, moved from maneuver.shaft_angle_deg (then a number) by a PI loop on the rotor lift over the aircraft's weight; needs aircraft.mass_kg", "", "≥ −5 and ≤ 5", "none (the shaft angle is the schedule maneuver.shaft_angle_deg)"),
+    k("pilot.gain_deg", "pilot: shaft-angle command per unit load-factor error (proportional gain)", "deg", "≥ 0° and ≤ 1000°", "20"),
+    k("pilot.integral_deg_s", "pilot: shaft-angle command rate per unit load-factor error (integral gain)", "deg/s", "≥ 0 and ≤ 10000 °/s", "80"),
+    k("pilot.response_hz", "pilot: natural frequency of the shaft's (airframe's) pitch response to the command", "Hz", "> 0 and ≤ 20 Hz", "2"),
+    k("pilot.damping_ratio", "pilot: damping ratio of that response", "", "> 0 and ≤ 5", "0.7"),
+    k("pilot.feel_lag_s", "pilot: time constant of the load factor the pilot feels (filters the b/rev ripple)", "s", "> 0 and ≤ 10 s", "0.1"),
+    k("pilot.min_shaft_angle_deg", "pilot: the stick's forward limit of shaft angle", "deg", "≥ −45° and ≤ maneuver.shaft_angle_deg", "−30"),
+    k("pilot.max_shaft_angle_deg", "pilot: the stick's aft limit of shaft angle", "deg", "≥ maneuver.shaft_angle_deg and ≤ 45°", "30"),
+    k("pilot.flight_path", "pilot: the airspeed and flight-path angle follow the point-mass equations (rotor lift and drag, the propeller thrust held at its value at t = 0, level start), so a pushover dives and speeds up; maneuver.airspeed_m_s is then a number, the airspeed at t = 0", "", "true or false", "false"),
     k("equilibria.min_rotor_speed_rpm", "lowest rotor speed of the torque-curve scan and the autorotation search", "rpm", "> 0 and < equilibria.max_rotor_speed_rpm", "10 % of |initial rotor speed|"),
     k("equilibria.max_rotor_speed_rpm", "highest rotor speed of the torque-curve scan and the autorotation search", "rpm", "> equilibria.min_rotor_speed_rpm, with tip speed ≤ 1500 m/s", "2 × |initial rotor speed|, at most the tip-speed limit"),
     k("equilibria.points", "rotor speeds of the scan, evenly spaced from min to max", "", "an integer 3 to 2000", "40"),
@@ -160,6 +169,7 @@ const OTHER_KEYS: &[&str] = &[
     "model.kinematics",
     "model.yawed_flow",
     "model.gravity",
+    "pilot.flight_path",
 ];
 
 /// The keys that take a schedule.
@@ -168,6 +178,7 @@ const SCHEDULES: &[&str] = &[
     "maneuver.airspeed_m_s",
     "maneuver.collective_deg",
     "maneuver.external_torque_nm",
+    "maneuver.load_factor",
 ];
 
 /// Schedule sub-keys whose value is not a number.
@@ -252,7 +263,19 @@ pub fn unseen_by_steady(path: &str) -> Option<&'static str> {
         "maneuver.duration_s" => return Some("the steady analyses run no time history"),
         "numerics.output_every_steps" => return Some("it only thins the rows of a time history"),
         "numerics.settle_revs" => return Some("it only settles a time simulation before t = 0"),
+        "maneuver.load_factor" => {
+            return Some("a pilot flies the load factor only in a time simulation")
+        }
         _ => {}
+    }
+    if path.starts_with("maneuver.load_factor.") {
+        return Some("a pilot flies the load factor only in a time simulation");
+    }
+    if path.starts_with("pilot.") {
+        return Some("the pilot flies only in a time simulation");
+    }
+    if path.starts_with("limits.") || path.starts_with("safety.") {
+        return Some("only the safety verdict of a time simulation uses it");
     }
     let schedule = SCHEDULES
         .iter()

@@ -4,12 +4,16 @@ use autorotor_core::model::units::{deg_to_rad, rad_to_deg};
 use autorotor_core::schedule::{Dip, Interpolation, Schedule, ScheduleError};
 
 use crate::config::raw::{RawSchedule, RawShape};
-use crate::config::resolved::ManeuverCfg;
+use crate::config::resolved::{ManeuverCfg, PilotCfg};
 use crate::config::Purpose;
 use crate::error::ConfigError;
 use crate::format::user_units;
 
 use super::{unit_of, with_unit, Res, Resolver, AIRSPEED_LIMIT_M_S, SHAFT_ANGLE_LIMIT_DEG};
+
+/// Largest |load factor| a pilot may be asked for (a gyroplane's structure
+/// is designed for about +3.5/−1 g).
+pub const LOAD_FACTOR_LIMIT: f64 = 5.0;
 
 impl Resolver<'_> {
     pub(super) fn maneuver(&self) -> Res<ManeuverCfg> {
@@ -76,13 +80,158 @@ impl Resolver<'_> {
             )?,
             None => Schedule::Constant(0.0),
         };
+        let (load_factor, pilot) = self.pilot(&shaft_angle_deg, &airspeed_m_s)?;
         Ok(ManeuverCfg {
             duration_s,
             shaft_angle_deg,
             airspeed_m_s,
             collective_deg,
             external_torque_nm,
+            load_factor,
+            pilot,
         })
+    }
+
+    /// `maneuver.load_factor` and `[pilot]` (docs/theory.md §20): a pilot
+    /// flies the shaft angle from its value at t = 0 (a number), and with
+    /// `pilot.flight_path` the airspeed from its value at t = 0 (a number).
+    fn pilot(
+        &self,
+        shaft_angle_deg: &Schedule,
+        airspeed_m_s: &Schedule,
+    ) -> Res<(Option<Schedule>, Option<PilotCfg>)> {
+        let raw = &self.raw.pilot;
+        let Some(n) = &self.raw.maneuver.load_factor else {
+            if let Some(key) = [
+                ("gain_deg", raw.gain_deg.is_some()),
+                ("integral_deg_s", raw.integral_deg_s.is_some()),
+                ("response_hz", raw.response_hz.is_some()),
+                ("damping_ratio", raw.damping_ratio.is_some()),
+                ("feel_lag_s", raw.feel_lag_s.is_some()),
+                ("min_shaft_angle_deg", raw.min_shaft_angle_deg.is_some()),
+                ("max_shaft_angle_deg", raw.max_shaft_angle_deg.is_some()),
+                ("flight_path", raw.flight_path.is_some()),
+            ]
+            .iter()
+            .find_map(|(k, given)| given.then_some(*k))
+            {
+                let path = format!("pilot.{key}");
+                return Err(self.invalid(
+                    &path,
+                    &[],
+                    format!("`{path}` is given but there is no pilot: `[pilot]` flies `maneuver.load_factor`, which is not given"),
+                    "give maneuver.load_factor, or remove [pilot]".into(),
+                ));
+            }
+            return Ok((None, None));
+        };
+        let load_factor = self.schedule(
+            "maneuver.load_factor",
+            n,
+            &|v| (-LOAD_FACTOR_LIMIT..=LOAD_FACTOR_LIMIT).contains(&v),
+            &format!("≥ −{LOAD_FACTOR_LIMIT} and ≤ {LOAD_FACTOR_LIMIT}"),
+        )?;
+        if self.raw.aircraft.mass_kg.is_none() {
+            return Err(self.missing(
+                "aircraft.mass_kg",
+                "a pilot flying maneuver.load_factor needs the aircraft's mass (the load factor is the rotor lift over its weight)",
+            ));
+        }
+        if !matches!(shaft_angle_deg, Schedule::Constant(_)) {
+            return Err(self.invalid(
+                "maneuver.shaft_angle_deg",
+                &["maneuver.load_factor"],
+                "with maneuver.load_factor the pilot flies the shaft angle: give only its value at t = 0, a number".into(),
+                "a number: the shaft angle the pilot starts from".into(),
+            ));
+        }
+        let d = PilotCfg::default();
+        let flight_path = raw.flight_path.unwrap_or(d.flight_path);
+        if flight_path && !matches!(airspeed_m_s, Schedule::Constant(_)) {
+            return Err(self.invalid(
+                "maneuver.airspeed_m_s",
+                &["pilot.flight_path"],
+                "with pilot.flight_path = true the airspeed follows the flight path: give only its value at t = 0, a number".into(),
+                "a number: the airspeed at t = 0".into(),
+            ));
+        }
+        let value =
+            |key: &str, v: Option<f64>, default: f64, ok: &dyn Fn(f64) -> bool, range: &str| {
+                let v = v.unwrap_or(default);
+                self.check(&format!("pilot.{key}"), v, ok(v), range)
+                    .map(|()| v)
+            };
+        let gain_deg = value(
+            "gain_deg",
+            raw.gain_deg,
+            d.gain_deg,
+            &|v| (0.0..=1000.0).contains(&v),
+            "≥ 0° and ≤ 1000° per unit load factor",
+        )?;
+        let integral_deg_s = value(
+            "integral_deg_s",
+            raw.integral_deg_s,
+            d.integral_deg_s,
+            &|v| (0.0..=1e4).contains(&v),
+            "≥ 0 and ≤ 10000 °/s per unit load factor",
+        )?;
+        let response_hz = value(
+            "response_hz",
+            raw.response_hz,
+            d.response_hz,
+            &|v| v > 0.0 && v <= 20.0,
+            "> 0 and ≤ 20 Hz",
+        )?;
+        let damping_ratio = value(
+            "damping_ratio",
+            raw.damping_ratio,
+            d.damping_ratio,
+            &|v| v > 0.0 && v <= 5.0,
+            "> 0 and ≤ 5",
+        )?;
+        let feel_lag_s = value(
+            "feel_lag_s",
+            raw.feel_lag_s,
+            d.feel_lag_s,
+            &|v| v > 0.0 && v <= 10.0,
+            "> 0 and ≤ 10 s",
+        )?;
+        let lim = SHAFT_ANGLE_LIMIT_DEG;
+        let min_shaft_angle_deg = value(
+            "min_shaft_angle_deg",
+            raw.min_shaft_angle_deg,
+            d.min_shaft_angle_deg,
+            &|v| v.abs() <= lim,
+            &format!("≥ −{lim}° and ≤ {lim}°"),
+        )?;
+        let max_shaft_angle_deg = value(
+            "max_shaft_angle_deg",
+            raw.max_shaft_angle_deg,
+            d.max_shaft_angle_deg,
+            &|v| v.abs() <= lim,
+            &format!("≥ −{lim}° and ≤ {lim}°"),
+        )?;
+        let start = shaft_angle_deg.sample(0.0).value;
+        self.check_rel(
+            "pilot.min_shaft_angle_deg",
+            &["pilot.max_shaft_angle_deg", "maneuver.shaft_angle_deg"],
+            min_shaft_angle_deg,
+            min_shaft_angle_deg <= start && start <= max_shaft_angle_deg,
+            &format!("≤ maneuver.shaft_angle_deg = {start}° ≤ pilot.max_shaft_angle_deg = {max_shaft_angle_deg}°"),
+        )?;
+        Ok((
+            Some(load_factor),
+            Some(PilotCfg {
+                gain_deg,
+                integral_deg_s,
+                response_hz,
+                damping_ratio,
+                feel_lag_s,
+                min_shaft_angle_deg,
+                max_shaft_angle_deg,
+                flight_path,
+            }),
+        ))
     }
 
     /// A schedule, validated by [`autorotor_core::schedule::Schedule::validate`]
