@@ -14,7 +14,8 @@ use crate::format::csv_num;
 use crate::format::significant as sig;
 use crate::run;
 use crate::sweep::merge::MergeArgs;
-use crate::sweep::SweepArgs;
+use crate::sweep::{GridArgs, SweepArgs};
+use autorotor_report::envelope::EnvelopeArgs;
 
 const EXIT_CODES: &str = "\
 Exit codes:
@@ -150,6 +151,9 @@ pub enum Command {
     /// Run a steady analysis over a grid of configuration values (parallel, shardable).
     #[command(long_about = SWEEP_ABOUT, after_help = EXIT_CODES, after_long_help = steady_long_help())]
     Sweep(SweepArgs),
+    /// Time simulations over a grid of configuration values, with their safety verdicts.
+    #[command(long_about = autorotor_report::envelope::ABOUT, after_help = EXIT_CODES)]
+    Envelope(EnvelopeArgs),
     /// Merge the part files of a sharded sweep.
     #[command(long_about = MERGE_ABOUT, after_help = EXIT_CODES)]
     Merge(MergeArgs),
@@ -411,8 +415,8 @@ fn simulate_long_help() -> String {
 }
 
 /// `--param` and `--values` axes in command-line order.
-fn order_axes(args: &mut SweepArgs, matches: &ArgMatches) {
-    let Some(m) = matches.subcommand_matches("sweep") else {
+fn order_axes(args: &mut GridArgs, matches: &ArgMatches, command: &str) {
+    let Some(m) = matches.subcommand_matches(command) else {
         return;
     };
     let index = |id: &str| -> Vec<usize> {
@@ -431,8 +435,10 @@ fn order_axes(args: &mut SweepArgs, matches: &ArgMatches) {
 fn parse() -> Result<Cli, clap::Error> {
     let matches = Cli::command().try_get_matches()?;
     let mut cli = Cli::from_arg_matches(&matches)?;
-    if let Command::Sweep(args) = &mut cli.command {
-        order_axes(args, &matches);
+    match &mut cli.command {
+        Command::Sweep(args) => order_axes(&mut args.grid, &matches, "sweep"),
+        Command::Envelope(args) => order_axes(&mut args.grid, &matches, "envelope"),
+        _ => {}
     }
     Ok(cli)
 }
@@ -481,6 +487,7 @@ fn dispatch(cmd: &Command) -> Result<(), AppError> {
         Command::Hump(args) => crate::commands::curve::hump(args),
         Command::Safety(args) => crate::commands::safety::run(args),
         Command::Sweep(args) => crate::sweep::run(args),
+        Command::Envelope(args) => autorotor_report::envelope::run(args),
         Command::Merge(args) => crate::sweep::merge::run(args),
         Command::Airfoil(args) => crate::commands::airfoil::run(args),
         Command::Reproduce(args) => crate::reproduce::run(args),

@@ -457,3 +457,101 @@ fn pilot_inputs_that_cannot_fly_are_refused_naming_the_key() {
         stderr(&o)
     );
 }
+
+// ---- envelope maps ----------------------------------------------------------
+
+fn assert_same(a: &Path, b: &Path, files: &[&str]) {
+    for f in files {
+        assert_eq!(
+            fs::read(a.join(f)).unwrap_or_else(|e| panic!("{f}: {e}")),
+            fs::read(b.join(f)).unwrap(),
+            "{f} differs between {} and {}",
+            a.display(),
+            b.display()
+        );
+    }
+}
+
+/// An envelope of dip depth × duration: every row is the verdict that
+/// `simulate` gives the same configuration; jobs and shards + merge give the
+/// same files byte for byte.
+#[test]
+fn envelope_rows_are_the_runs_verdicts_and_shards_merge_identically() {
+    let tmp = TempDir::new().unwrap();
+    let text = DIP_WITH_STOPS
+        .replace("duration_s = 6.0", "duration_s = 3.0")
+        .replace("output_every_steps = 1", "output_every_steps = 10");
+    let config = write(tmp.path(), "dip.toml", &text);
+    let grid = [
+        "--param",
+        "maneuver.shaft_angle_deg.dip.depth=2:6:4",
+        "--values",
+        "maneuver.shaft_angle_deg.dip.down_s=0.5,1",
+    ];
+    let run = |out: &Path, extra: &[&str]| {
+        let mut args = vec!["envelope", path_str(&config), "--out", path_str(out)];
+        args.extend(grid);
+        args.extend(extra);
+        let o = autorotor(&args);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        o
+    };
+    let one = tmp.path().join("one");
+    let o = run(&one, &["--jobs", "1"]);
+    assert!(
+        stdout(&o).contains("4 points, 4 ran to the end (safety analysis)"),
+        "{}",
+        stdout(&o)
+    );
+    let two = tmp.path().join("two");
+    run(&two, &["--jobs", "2"]);
+    let files = ["sweep.csv", "sweep.json", "sweep.config.toml"];
+    assert_same(&one, &two, &files);
+
+    let (p1, p2) = (tmp.path().join("p1"), tmp.path().join("p2"));
+    run(&p1, &["--shard", "1/2"]);
+    run(&p2, &["--shard", "2/2"]);
+    let merged = tmp.path().join("merged");
+    let o = autorotor(&[
+        "merge",
+        path_str(&p1),
+        path_str(&p2),
+        "--out",
+        path_str(&merged),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_same(&one, &merged, &files);
+
+    // Each row against `simulate` of the configuration at that point.
+    let table = json(&fs::read_to_string(one.join("sweep.json")).unwrap());
+    assert_eq!(table["analysis"], "safety");
+    for row in table["rows"].as_array().unwrap() {
+        let depth = num(&row["maneuver_shaft_angle_deg_dip_depth"]);
+        let down = num(&row["maneuver_shaft_angle_deg_dip_down_s"]);
+        let point = text.replace(
+            "depth = 8.0, start_s = 0.5, down_s = 2.0, hold_s = 0.0, up_s = 2.0",
+            &format!("depth = {depth}, start_s = 0.5, down_s = {down}, hold_s = 0.0, up_s = 2.0"),
+        );
+        assert_ne!(point, text);
+        let out = tmp.path().join(format!("sim-{depth}-{down}"));
+        let o = simulate(&write(tmp.path(), "point.toml", &point), &out);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let s = json(&fs::read_to_string(out.join("summary.json")).unwrap())["safety"].clone();
+        assert_eq!(row["verdict"], s["verdict"], "{row} vs {s}");
+        assert_eq!(
+            row["min_rotor_speed_rpm"], s["rotor_speed"]["min_rpm"],
+            "{row}"
+        );
+        assert_eq!(
+            row["stop_contacts"].as_u64().unwrap() as usize,
+            s["contacts"].as_array().unwrap().len()
+        );
+        assert_eq!(row["recovery_time_s"], s["recovery"]["recovery_time_s"]);
+    }
+    // The deeper and longer the unloading, the lower the rotor speed.
+    let min = |i: usize| num(&table["rows"][i]["min_rotor_speed_rpm"]);
+    assert!(
+        min(2) < min(0) && min(3) < min(1) && min(1) < min(0),
+        "{table}"
+    );
+}

@@ -12,6 +12,7 @@
 // use for them.
 use autorotor_config::{args, config, error, files, format, output, steady};
 
+pub mod envelope;
 pub mod plot;
 pub mod reproduce;
 pub mod run;

@@ -204,6 +204,15 @@ fn degree_inputs(resolved: &Resolved) -> DegreeInputs {
     }
 }
 
+/// Run `setup` keeping nothing but its safety (no history, no files): one
+/// point of an envelope map. The error is the core's, when it stopped the run.
+pub fn safety_only(setup: &RunSetup, judging: Judging) -> (Safety, Option<SimulationError>) {
+    let mut monitor = SafetyMonitor::new(&setup.model, setup.limits, &setup.rules);
+    let result = simulate_into(setup, &mut monitor);
+    let safety = judge(setup, monitor, &result, judging);
+    (safety, result.err())
+}
+
 /// A run kept in memory: what [`run`] writes, as values.
 pub struct MemoryRun {
     /// The columns of `history.csv` ([`history_header_of`]).

@@ -54,9 +54,27 @@ pub enum Analysis {
     ///
     /// [aircraft]: autorotor_config::config::raw::RawAircraft
     LevelFlight,
+    /// A time simulation of the manoeuvre and its safety verdict
+    /// (docs/theory.md §18): the analysis of `autorotor envelope`.
+    Safety,
 }
 
 impl Analysis {
+    /// Whether it runs a time simulation (else it is steady: it holds the
+    /// manoeuvre at t = 0).
+    pub fn is_time_simulation(self) -> bool {
+        self == Analysis::Safety
+    }
+
+    /// The purpose its configurations are read for.
+    pub fn purpose(self) -> Purpose {
+        if self.is_time_simulation() {
+            Purpose::Simulate
+        } else {
+            Purpose::Steady
+        }
+    }
+
     /// The analysis called `name` (its command-line spelling).
     pub fn from_name(name: &str) -> Option<Analysis> {
         [
@@ -64,15 +82,17 @@ impl Analysis {
             Analysis::Trim,
             Analysis::Equilibria,
             Analysis::LevelFlight,
+            Analysis::Safety,
         ]
         .into_iter()
         .find(|a| rows::analysis_name(*a) == name)
     }
 }
 
+/// The grid, the output and the workers of a sweep (`sweep`, `envelope`).
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "cli", derive(clap::Args))]
-pub struct SweepArgs {
+pub struct GridArgs {
     /// Configuration file (TOML), as for `simulate`.
     pub config: PathBuf,
     /// A grid axis: KEY=START:STOP:STEP (repeatable).
@@ -81,9 +101,6 @@ pub struct SweepArgs {
     /// A grid axis of listed values: KEY=V1,V2,… (repeatable).
     #[cfg_attr(feature = "cli", arg(long = "values", value_name = "KEY=V1,V2,...", value_parser = crate::sweep::grid::parse_values_axis))]
     pub values: Vec<crate::sweep::grid::Axis>,
-    /// What to compute at each grid point.
-    #[cfg_attr(feature = "cli", arg(long, value_enum))]
-    pub analysis: Analysis,
     /// Output directory (created if missing; existing output files are replaced).
     #[cfg_attr(feature = "cli", arg(long, short, value_name = "DIR"))]
     pub out: PathBuf,
@@ -99,6 +116,16 @@ pub struct SweepArgs {
     /// The axes in command-line order (filled in after parsing).
     #[cfg_attr(feature = "cli", arg(skip))]
     pub axes: Vec<crate::sweep::grid::Axis>,
+}
+
+#[derive(Clone, Debug)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
+pub struct SweepArgs {
+    #[cfg_attr(feature = "cli", command(flatten))]
+    pub grid: GridArgs,
+    /// What to compute at each grid point.
+    #[cfg_attr(feature = "cli", arg(long, value_enum))]
+    pub analysis: Analysis,
 }
 
 /// File names in the output directory.
@@ -159,7 +186,7 @@ impl Context<'_> {
             format!("{} [{label}]", self.name),
             doc.to_string(),
             self.base_dir,
-            Purpose::Steady,
+            self.analysis.purpose(),
         )
         .map_err(|mut e| {
             e.message = format!("{label}: {}", e.message);
@@ -302,13 +329,13 @@ pub fn compute(
     names: ArgNames,
 ) -> Result<Computed, AppError> {
     let grid = Grid::new(axes, names.axes)?;
-    for axis in &grid.axes {
+    for axis in grid.axes.iter().filter(|_| !analysis.is_time_simulation()) {
         if let Some(why) = schema::unseen_by_steady(&axis.key) {
             return Err(AppError::Usage(format!(
                 "`{}` cannot be swept by a steady analysis: {why}, so every point would give \
                  the same row. Sweep a key the analysis reads (a constant \
                  `maneuver.shaft_angle_deg`, `maneuver.airspeed_m_s`, a rotor key, …), or run \
-                 `autorotor simulate` for each value",
+                 a time simulation at each value with `autorotor envelope`",
                 axis.key
             )));
         }
@@ -384,6 +411,12 @@ pub fn compute(
 
 /// Run `autorotor sweep`.
 pub fn run(args: &SweepArgs) -> Result<(), AppError> {
+    run_grid(&args.grid, args.analysis).map(|_| ())
+}
+
+/// Compute `analysis` over the grid of `args` and write the whole sweep's
+/// files, or the shard's part file; prints the summary line unless quiet.
+pub fn run_grid(args: &GridArgs, analysis: Analysis) -> Result<Computed, AppError> {
     let text = config::read(&args.config)?;
     let source = Source {
         name: args.config.display().to_string(),
@@ -392,7 +425,7 @@ pub fn run(args: &SweepArgs) -> Result<(), AppError> {
     };
     let c = compute(
         &source,
-        args.analysis,
+        analysis,
         args.axes.clone(),
         args.shard,
         args.jobs,
@@ -421,13 +454,37 @@ pub fn run(args: &SweepArgs) -> Result<(), AppError> {
     };
     if !args.quiet {
         println!(
-            "{what}, {converged} converged ({} analysis); wrote {} in {}",
-            rows::analysis_name(args.analysis),
+            "{what}, {converged} {} ({} analysis){}; wrote {} in {}",
+            if analysis.is_time_simulation() {
+                "ran to the end"
+            } else {
+                "converged"
+            },
+            rows::analysis_name(analysis),
+            verdict_counts(&c.rows),
             files::names(&written),
             args.out.display()
         );
     }
-    Ok(())
+    Ok(c)
+}
+
+/// "; 12 safe, 3 marginal, 5 unsafe" for rows of the safety analysis.
+fn verdict_counts(rows: &[Row]) -> String {
+    let verdicts: Vec<&str> = rows
+        .iter()
+        .filter_map(|r| r.safety.as_ref().map(|s| s.verdict.as_str()))
+        .collect();
+    if verdicts.is_empty() {
+        return String::new();
+    }
+    let count = |v: &str| verdicts.iter().filter(|x| **x == v).count();
+    format!(
+        "; {} safe, {} marginal, {} unsafe",
+        count("safe"),
+        count("marginal"),
+        count("unsafe")
+    )
 }
 
 #[cfg(test)]

@@ -196,6 +196,7 @@ mod tests {
                 trim: Some(t),
                 equilibria: None,
                 shaft_angle_deg: Some(v),
+                safety: None,
                 error: Some("a, \"quoted\" error".into()),
             };
             let back: Row = serde_json::from_str(&json_pretty(&row)).unwrap();

@@ -10,15 +10,20 @@ use autorotor_core::steady::trim::Trimmer;
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
+use crate::config::build::build;
 use crate::config::Loaded;
 use crate::error::AppError;
 use crate::format::required;
 use crate::format::{csv_num, csv_text, json_pretty, user_units};
+use crate::run::{safety_only, Judging};
 use crate::steady::curve::CurveAnalysis;
 use crate::steady::summary::{rpm_of, ReleaseJson, TrimSummary};
 use crate::steady::trim::{to_lift, LiftTarget, LEVEL_FLIGHT_SHAFT_ANGLE_DEG};
 use crate::steady::{self, SteadySetup};
 use crate::sweep::Analysis;
+use autorotor_config::safety::Safety;
+use autorotor_core::model::units::rad_s_to_rpm;
+use autorotor_core::safety::VerdictLevel;
 
 use super::grid::Grid;
 
@@ -36,6 +41,79 @@ pub struct EquilibriaCells {
     pub release_settles_rpm: Option<f64>,
 }
 
+/// The safety-analysis cells of a row (a time simulation's verdict and
+/// metrics, docs/theory.md §18), in user units.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SafetyCells {
+    /// "safe", "marginal" or "unsafe".
+    pub verdict: String,
+    /// The rule behind the verdict ("" for a safe run).
+    pub rule: String,
+    pub min_rotor_speed_rpm: f64,
+    pub min_rotor_speed_t_s: f64,
+    #[serde(deserialize_with = "required")]
+    pub min_rotor_speed_margin_rpm: Option<f64>,
+    pub max_rotor_speed_rpm: f64,
+    pub final_rotor_speed_rpm: f64,
+    /// The lowest per-revolution mean rotor speed.
+    #[serde(deserialize_with = "required")]
+    pub revolution_min_rpm: Option<f64>,
+    /// The lowest and highest per-revolution mean load factor (with a mass).
+    #[serde(deserialize_with = "required")]
+    pub load_factor_min: Option<f64>,
+    #[serde(deserialize_with = "required")]
+    pub load_factor_max: Option<f64>,
+    /// The lowest flap angle of any blade over the tail (ψ = 0°).
+    #[serde(deserialize_with = "required")]
+    pub lowest_aft_flap_deg: Option<f64>,
+    /// Closest approach to a stop (negative: beyond it).
+    #[serde(deserialize_with = "required")]
+    pub stop_margin_deg: Option<f64>,
+    pub stop_contacts: usize,
+    #[serde(deserialize_with = "required")]
+    pub first_contact_t_s: Option<f64>,
+    #[serde(deserialize_with = "required")]
+    pub first_contact_blade: Option<usize>,
+    /// 0: never below the recovery threshold; null: not recovered.
+    #[serde(deserialize_with = "required")]
+    pub recovery_time_s: Option<f64>,
+}
+
+impl SafetyCells {
+    fn of(s: &Safety) -> SafetyCells {
+        let m = &s.metrics;
+        let rpm = rad_s_to_rpm;
+        let first = m.contacts.first();
+        let rule = match s.verdict.level {
+            VerdictLevel::Safe => String::new(),
+            level => s
+                .verdict
+                .findings
+                .iter()
+                .find(|f| f.level == level)
+                .map_or_else(String::new, |f| f.rule.to_string()),
+        };
+        SafetyCells {
+            verdict: s.verdict.level.name().to_string(),
+            rule,
+            min_rotor_speed_rpm: rpm(m.rotor_speed_min.value),
+            min_rotor_speed_t_s: m.rotor_speed_min.t_s,
+            min_rotor_speed_margin_rpm: m.min_rotor_speed_margin_rad_s().map(rpm),
+            max_rotor_speed_rpm: rpm(m.rotor_speed_max.value),
+            final_rotor_speed_rpm: rpm(m.final_rotor_speed_rad_s),
+            revolution_min_rpm: m.slowest_revolution().map(|r| rpm(r.rotor_speed_rad_s)),
+            load_factor_min: m.revolution_load_factor_range().map(|r| r.0),
+            load_factor_max: m.revolution_load_factor_range().map(|r| r.1),
+            lowest_aft_flap_deg: m.lowest_aft_flap().map(|(_, e)| rad_to_deg(e.value)),
+            stop_margin_deg: m.stop_margin_rad().map(|(v, _)| rad_to_deg(v)),
+            stop_contacts: m.contacts.len(),
+            first_contact_t_s: first.map(|c| c.start_t_s),
+            first_contact_blade: first.map(|c| c.blade),
+            recovery_time_s: m.recovery.recovery_time_s(),
+        }
+    }
+}
+
 /// The result at one grid point.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
@@ -49,6 +127,9 @@ pub struct Row {
     /// The shaft angle the level-flight analysis solved for, deg.
     #[serde(deserialize_with = "required")]
     pub shaft_angle_deg: Option<f64>,
+    /// The safety analysis's verdict and metrics.
+    #[serde(default)]
+    pub safety: Option<SafetyCells>,
     #[serde(deserialize_with = "required")]
     pub error: Option<String>,
 }
@@ -61,6 +142,7 @@ impl Row {
             trim: None,
             equilibria: None,
             shaft_angle_deg: None,
+            safety: None,
             error: Some(error),
         }
     }
@@ -73,6 +155,7 @@ impl Row {
                 trim: Some(t),
                 equilibria: None,
                 shaft_angle_deg: None,
+                safety: None,
                 error: None,
             },
             Err(e) => Row::failed(index, e),
@@ -103,6 +186,21 @@ fn level_flight_mass_kg(analysis: Analysis, loaded: &Loaded) -> Result<Option<f6
 /// Run `analysis` at grid point `index`, whose configuration is `loaded`.
 /// A numerical failure is a row with its error; an `Err` is bad input.
 pub fn compute(analysis: Analysis, index: usize, loaded: &Loaded) -> Result<Row, AppError> {
+    if analysis == Analysis::Safety {
+        // A time simulation: a run the core stopped is a row with its
+        // error (and its verdict, unsafe: it stopped).
+        let setup = build(&loaded.resolved, &loaded.src)?;
+        let (safety, stopped) = safety_only(&setup, Judging::default());
+        return Ok(Row {
+            index,
+            converged: stopped.is_none(),
+            trim: None,
+            equilibria: None,
+            shaft_angle_deg: None,
+            safety: Some(SafetyCells::of(&safety)),
+            error: stopped.map(|e| e.to_string()),
+        });
+    }
     let setup = steady::setup(loaded)?;
     let summary = |e: &Equilibrium, setup: &SteadySetup| TrimSummary::new(&e.trim, &setup.model);
     Ok(match analysis {
@@ -144,6 +242,7 @@ pub fn compute(analysis: Analysis, index: usize, loaded: &Loaded) -> Result<Row,
                 .and_then(|e| summary(&e, &setup));
             Row::from_summary(index, s)
         }
+        Analysis::Safety => unreachable!("handled above"),
         Analysis::Equilibria => {
             let a = CurveAnalysis::run(&setup);
             match &a.equilibria {
@@ -178,6 +277,7 @@ pub fn compute(analysis: Analysis, index: usize, loaded: &Loaded) -> Result<Row,
                             release_settles_rpm: release.settles_at_rpm,
                         }),
                         shaft_angle_deg: None,
+                        safety: None,
                         error: None,
                     }
                 }
@@ -219,6 +319,48 @@ const EQUILIBRIA_COLUMNS: [&str; 5] = [
     "release_outcome",
     "release_settles_rpm",
 ];
+
+/// The columns of the safety analysis (instead of the trim's).
+const SAFETY_COLUMNS: [&str; 16] = [
+    "verdict",
+    "rule",
+    "min_rotor_speed_rpm",
+    "min_rotor_speed_t_s",
+    "min_rotor_speed_margin_rpm",
+    "max_rotor_speed_rpm",
+    "final_rotor_speed_rpm",
+    "revolution_min_rpm",
+    "load_factor_min",
+    "load_factor_max",
+    "lowest_aft_flap_deg",
+    "stop_margin_deg",
+    "stop_contacts",
+    "first_contact_t_s",
+    "first_contact_blade",
+    "recovery_time_s",
+];
+
+fn safety_cells(s: Option<&SafetyCells>) -> Vec<Cell> {
+    let num = |f: fn(&SafetyCells) -> Option<f64>| Cell::Num(s.and_then(f));
+    vec![
+        Cell::Text(s.map(|s| s.verdict.clone())),
+        Cell::Text(s.map(|s| s.rule.clone())),
+        num(|s| Some(s.min_rotor_speed_rpm)),
+        num(|s| Some(s.min_rotor_speed_t_s)),
+        num(|s| s.min_rotor_speed_margin_rpm),
+        num(|s| Some(s.max_rotor_speed_rpm)),
+        num(|s| Some(s.final_rotor_speed_rpm)),
+        num(|s| s.revolution_min_rpm),
+        num(|s| s.load_factor_min),
+        num(|s| s.load_factor_max),
+        num(|s| s.lowest_aft_flap_deg),
+        num(|s| s.stop_margin_deg),
+        Cell::Int(s.map(|s| s.stop_contacts)),
+        num(|s| s.first_contact_t_s),
+        Cell::Int(s.and_then(|s| s.first_contact_blade)),
+        num(|s| s.recovery_time_s),
+    ]
+}
 
 /// One cell, written the same way into both files.
 enum Cell {
@@ -323,6 +465,7 @@ pub fn analysis_name(a: Analysis) -> &'static str {
         Analysis::Trim => "trim",
         Analysis::Equilibria => "equilibria",
         Analysis::LevelFlight => "level-flight",
+        Analysis::Safety => "safety",
     }
 }
 
@@ -341,7 +484,12 @@ pub fn grid_column(key: &str) -> String {
 pub fn tables(info: &SweepInfo, rows: &[Row]) -> (String, String) {
     let mut columns: Vec<String> = info.grid.axes.iter().map(|a| grid_column(&a.key)).collect();
     columns.push("converged".into());
-    columns.extend(TRIM_COLUMNS.iter().map(|c| c.to_string()));
+    let safety = info.analysis == Analysis::Safety;
+    if safety {
+        columns.extend(SAFETY_COLUMNS.iter().map(|c| c.to_string()));
+    } else {
+        columns.extend(TRIM_COLUMNS.iter().map(|c| c.to_string()));
+    }
     let equilibria = info.analysis == Analysis::Equilibria;
     if equilibria {
         columns.extend(EQUILIBRIA_COLUMNS.iter().map(|c| c.to_string()));
@@ -363,7 +511,11 @@ pub fn tables(info: &SweepInfo, rows: &[Row]) -> (String, String) {
             .map(|v| Cell::Num(Some(v)))
             .collect();
         cells.push(Cell::Bool(row.converged));
-        cells.extend(trim_cells(row.trim.as_ref()));
+        if safety {
+            cells.extend(safety_cells(row.safety.as_ref()));
+        } else {
+            cells.extend(trim_cells(row.trim.as_ref()));
+        }
         if equilibria {
             cells.extend(equilibria_cells(row.equilibria.as_ref()));
         }
