@@ -555,3 +555,35 @@ fn envelope_rows_are_the_runs_verdicts_and_shards_merge_identically() {
         "{table}"
     );
 }
+
+/// examples/pushover_pilot.toml as the README shows it (our own result,
+/// pinned): the pilot unloads the aircraft to about 0 g, the blades pass
+/// the tail below the illustrative −8° clearance as the shaft pitches down,
+/// and the rotor loses about 56 rpm.
+#[test]
+fn regress_pushover_pilot_example() {
+    let config = Path::new(ROOT).join("examples/pushover_pilot.toml");
+    let o = autorotor(&["safety", path_str(&config), "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let j = json(&stdout(&o));
+    assert_eq!(j["verdict"], "unsafe");
+    assert_eq!(j["findings"][0]["rule"], "below_clearance", "{j}");
+    let r = &j["rotor_speed"];
+    for (key, pinned, tol) in [
+        ("min_rpm", 329.6, 0.05),
+        ("min_t_s", 3.517, 0.005),
+        ("final_rpm", 406.3, 0.05),
+    ] {
+        assert!((num(&r[key]) - pinned).abs() < tol, "{key}: {}", r[key]);
+    }
+    let lf = &j["load_factor"];
+    assert!(
+        (num(&lf["revolution_mean_min"]) + 0.020).abs() < 0.001,
+        "{lf}"
+    );
+    assert!(
+        (num(&j["hump"]["hump_speed_rpm"]) - 238.5).abs() < 0.05,
+        "{}",
+        j["hump"]
+    );
+}
