@@ -108,6 +108,15 @@ SECTIONS = [
         "Goettingen 429 (UIUC coordinates goe429.dat; ~11.4% thick, nearly symmetric, "
         "camber ~0.2%); the section of the 6 ft model rotor and the PCA-2",
     ),
+    Section(
+        "naca8h12",
+        "NACA 8-H-12",
+        "n8h12",
+        False,
+        "NACA 8-H-12 (UIUC coordinates n8h12.dat, 37 points; ~12% thick, camber ~3.5% "
+        "at 30% chord, nearly flat lower surface, slight trailing-edge reflex); the "
+        "usual section of extruded two-blade gyroplane rotors (autogyro-8m4 preset)",
+    ),
 ]
 
 

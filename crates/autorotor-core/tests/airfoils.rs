@@ -276,9 +276,22 @@ fn val_naca0015_low_re_vs_sandia() {
 ///   little, either way: 0.9–1.25 × smooth (measured 0.94–1.19; the trip trades the
 ///   separation bubble's pressure drag for turbulent friction, and on NACA 0015 the trade
 ///   lowers the drag).
+///
+/// The NACA 8-H-12 (cambered, one of NACA's laminar-flow "H" rotor sections) meets the
+/// Re ≥ 10⁶ bands (measured c_d,min ratio 1.89–2.10, rough c_d,min 0.0094 and 0.0080 at
+/// 2·10⁶ and 5·10⁶, c_l,max within 0.019, stall within 1°) but not two claims made for the
+/// thin symmetric sections, which it is exempt from:
+/// - the ratio does not fall with Re (1.89, 2.04, 2.10, 1.97 at 10⁶…10⁷): its smooth
+///   c_d,min keeps falling (0.0057 → 0.0036) because the laminar run stays long, which is
+///   what the section was designed for, instead of transition moving forward;
+/// - at Re 2·10⁴–3·10⁴ its smooth polar has no laminar-separation plateau to collapse
+///   (lift slope 4.5/rad, no stall within ±25°), so the trip neither raises c_l,max nor
+///   keeps c_d,min within 0.9–1.25 × (measured 0.91, 0.84); the lift slope ≥ 4.5/rad still
+///   holds (5.0, 5.5).
 #[test]
 fn val_rough_vs_smooth() {
     for name in shipped::names() {
+        let laminar_section = *name == "naca8h12";
         let smooth = shipped::table_with(name, Surface::Smooth).unwrap().unwrap();
         let rough = shipped::table_with(name, Surface::Rough).unwrap().unwrap();
         let mut last_ratio = f64::INFINITY;
@@ -303,7 +316,7 @@ fn val_rough_vs_smooth() {
                     "{name} Re {re}: cd_min ratio {ratio:.3}"
                 );
                 assert!(
-                    ratio < last_ratio,
+                    laminar_section || ratio < last_ratio,
                     "{name} Re {re}: the ratio should fall with Re"
                 );
                 last_ratio = ratio;
@@ -324,8 +337,11 @@ fn val_rough_vs_smooth() {
                 assert!((r.stall_deg - s.stall_deg).abs() <= 1.0, "{name} Re {re}");
             }
             if re == 2e4 || re == 3e4 {
-                assert!(r.cl_max > s.cl_max + 0.05, "{name} Re {re}: cl_max");
                 assert!(r.lift_slope_per_rad >= 4.5, "{name} Re {re}: slope");
+                if laminar_section {
+                    continue;
+                }
+                assert!(r.cl_max > s.cl_max + 0.05, "{name} Re {re}: cl_max");
                 let ratio = r.cd_min / s.cd_min;
                 assert!(
                     (0.9..=1.25).contains(&ratio),
@@ -431,7 +447,7 @@ fn shipped_continuous_across_seam() {
 #[test]
 fn shipped_symmetric_sections_mirror() {
     for (name, _, table) in all_shipped() {
-        if name == "goe429" {
+        if name == "goe429" || name == "naca8h12" {
             continue;
         }
         for p in table.polars() {
@@ -473,6 +489,39 @@ fn shipped_symmetric_sections_mirror() {
     }
 }
 
+/// The NACA 8-H-12 is cambered (≈ 3.5 % at 30 % chord, a slight trailing-edge reflex):
+/// it lifts at α = 0 with a small negative zero-lift angle and a small pitching moment.
+/// Thin-airfoil theory on the same coordinates (AeroSandbox's camber line) gives
+/// α_0 = −0.69° and c_m,c/4 = +0.016; the shipped polars (Re ≥ 10⁵) give α_0 = −1.1…−2.1°
+/// (−1.1…−1.2° at Re ≥ 10⁶) and c_m(0) = +0.006…+0.010 at Re ≥ 10⁶ (−0.034…+0.010
+/// below). The bounds are the signs and the order of magnitude. In reverse flow the shipped 360° model ignores camber:
+/// c_l(±180°) = 0 for every section (tools/polars/README.md).
+#[test]
+fn shipped_cambered_section_lifts_at_zero_angle() {
+    for surface in Surface::ALL {
+        let t = shipped::table_with("naca8h12", surface).unwrap().unwrap();
+        for re in SHIPPED_RE.into_iter().filter(|&re| re >= 1e5) {
+            let c0 = t.coefficients(0.0, re);
+            let cm = t.coefficients(-3f64.to_radians(), re);
+            // Zero-lift angle by linear interpolation between −3° and 0°.
+            let alpha0_deg = -3.0 * c0.cl / (c0.cl - cm.cl);
+            println!(
+                "naca8h12 {surface} Re {re:.1e}: cl(0) {:.3}, alpha0 {alpha0_deg:.2}°, cm(0) {:.4}",
+                c0.cl, c0.cm
+            );
+            assert!(c0.cl > 0.05, "{surface} Re {re}: cl(0) = {}", c0.cl);
+            assert!(
+                (-2.5..-0.5).contains(&alpha0_deg),
+                "{surface} Re {re}: alpha0 = {alpha0_deg}°"
+            );
+            if re >= 1e6 {
+                assert!(c0.cm.abs() < 0.03, "{surface} Re {re}: cm(0) = {}", c0.cm);
+            }
+            assert_eq!(t.coefficients(PI, re).cl, 0.0);
+        }
+    }
+}
+
 /// Stall angles recorded by the generator in the header, by Re.
 fn header_stall_deg(provenance: &str) -> Vec<(f64, f64, f64)> {
     let line = provenance
@@ -501,10 +550,15 @@ fn shipped_post_stall_matches_library_extension() {
         let mut worst = 0.0f64;
         for (p, &(re, s_neg_deg, s_pos_deg)) in table.polars().iter().zip(&stalls) {
             assert_eq!(p.reynolds, re);
+            // The library extends data covering at least ±5°; where a stall lies inside
+            // (the smooth NACA 8-H-12 at Re 10⁴–5·10⁴: −2.5°, 1°, 1.5°) the file's blended
+            // values out to ±5° fill in. They are not used beyond the blend, where the
+            // values are compared, and the detection must still find the recorded angles.
+            let (lo_deg, hi_deg) = (s_neg_deg.min(-5.0), s_pos_deg.max(5.0));
             let keep: Vec<usize> = (0..p.alpha_rad.len())
                 .filter(|&i| {
                     let d = p.alpha_rad[i].to_degrees();
-                    d >= s_neg_deg - 1e-9 && d <= s_pos_deg + 1e-9
+                    d >= lo_deg - 1e-9 && d <= hi_deg + 1e-9
                 })
                 .collect();
             let pick = |v: &[f64]| keep.iter().map(|&i| v[i]).collect::<Vec<f64>>();

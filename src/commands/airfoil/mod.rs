@@ -97,7 +97,7 @@ fn format_parser() -> impl clap::builder::TypedValueParser<Value = Format> {
 
 #[derive(Debug, Args)]
 pub struct InputArgs {
-    /// A shipped section (naca0012, naca0015, goe429; NAME:rough for its rough-surface
+    /// A shipped section (naca0012, naca0015, goe429, naca8h12; NAME:rough for its rough-surface
     /// polars, e.g. naca0012:rough) or an airfoil file.
     #[arg(value_name = "NAME|FILE")]
     pub input: String,

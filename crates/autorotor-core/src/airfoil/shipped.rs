@@ -6,6 +6,7 @@
 //! | `naca0012` | NACA 0012 |
 //! | `naca0015` | NACA 0015 |
 //! | `goe429` | Göttingen 429 (the 6 ft model rotor's and the PCA-2's section) |
+//! | `naca8h12` | NACA 8-H-12 (cambered ≈ 3.5 %, the usual section of two-blade gyroplane rotors; the `autogyro-8m4` preset's) |
 //!
 //! Each in two surface states ([`Surface`]):
 //!
@@ -28,7 +29,8 @@
 //! The name-only functions ([`table`], [`section`], [`polars`], [`provenance`],
 //! [`csv_text`]) mean the smooth surface; the `_with` variants take a [`Surface`].
 //! Names are matched case-insensitively, ignoring blanks, `-`, `_` and `.`; `goe429`
-//! also answers to `goettingen429`, `gottingen429` and `göttingen429`. [`parse_spec`]
+//! also answers to `goettingen429`, `gottingen429` and `göttingen429`, `naca8h12` to
+//! `n8h12` (the UIUC file name) and `8h12`. [`parse_spec`]
 //! reads `name` or `name:surface` (e.g. `naca0012:rough`).
 
 use std::fmt;
@@ -45,7 +47,7 @@ pub enum Surface {
     /// Smooth surface, free transition (e⁹ criterion, n_crit = 9).
     #[default]
     Smooth,
-    /// Transition fixed at 3 % chord on both surfaces: the NACA "standard roughness"
+    /// Transition fixed at 5 % chord on both surfaces: the NACA "standard roughness"
     /// state, and that of eroded, painted or fabric-and-wood blades.
     Rough,
 }
@@ -91,7 +93,7 @@ struct Shipped {
     csv: [&'static str; 2],
 }
 
-const SHIPPED: [Shipped; 3] = [
+const SHIPPED: [Shipped; 4] = [
     Shipped {
         name: "naca0012",
         title: "NACA 0012",
@@ -119,9 +121,23 @@ const SHIPPED: [Shipped; 3] = [
             include_str!("../../data/airfoils/goe429_rough.csv"),
         ],
     },
+    Shipped {
+        name: "naca8h12",
+        title: "NACA 8-H-12",
+        aliases: &["n8h12", "8h12"],
+        csv: [
+            include_str!("../../data/airfoils/naca8h12.csv"),
+            include_str!("../../data/airfoils/naca8h12_rough.csv"),
+        ],
+    },
 ];
 
-const NAMES: [&str; 3] = [SHIPPED[0].name, SHIPPED[1].name, SHIPPED[2].name];
+const NAMES: [&str; 4] = [
+    SHIPPED[0].name,
+    SHIPPED[1].name,
+    SHIPPED[2].name,
+    SHIPPED[3].name,
+];
 
 type Cache = OnceLock<Result<AirfoilTable, AirfoilError>>;
 
@@ -131,7 +147,7 @@ const EMPTY: Cache = OnceLock::new();
 const UNPARSED: [Cache; 2] = [EMPTY; 2];
 
 /// Parsed tables by section and [`Surface`].
-static TABLES: [[Cache; 2]; 3] = [UNPARSED; 3];
+static TABLES: [[Cache; 2]; 4] = [UNPARSED; 4];
 
 fn index(name: &str) -> Option<usize> {
     let key: String = name
@@ -267,13 +283,16 @@ mod tests {
 
     #[test]
     fn names_aliases_and_provenance() {
-        assert_eq!(names(), &["naca0012", "naca0015", "goe429"]);
+        assert_eq!(names(), &["naca0012", "naca0015", "goe429", "naca8h12"]);
         for (alias, name) in [
             ("NACA 0012", "naca0012"),
             ("naca-0015", "naca0015"),
             ("GOE429", "goe429"),
             ("Göttingen 429", "goe429"),
             ("goettingen_429", "goe429"),
+            ("NACA 8-H-12", "naca8h12"),
+            ("n8h12", "naca8h12"),
+            ("8H12", "naca8h12"),
         ] {
             assert_eq!(canonical_name(alias), Some(name), "{alias}");
         }
