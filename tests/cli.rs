@@ -566,13 +566,25 @@ fn presets_are_listed_and_shown_as_toml() {
     let o = autorotor(&["presets"]);
     assert_ok(&o);
     let text = stdout(&o);
-    for name in ["model-3ft", "lock-townend-6ft", "prototype-30ft", "pca2"] {
+    for name in [
+        "model-3ft",
+        "lock-townend-6ft",
+        "prototype-30ft",
+        "pca2",
+        "autogyro-8m4",
+    ] {
         assert!(text.contains(name), "{text}");
     }
     assert!(text.contains("Lock number"));
 
     let tmp = TempDir::new().unwrap();
-    for name in ["model-3ft", "lock-townend-6ft", "prototype-30ft", "pca2"] {
+    for name in [
+        "model-3ft",
+        "lock-townend-6ft",
+        "prototype-30ft",
+        "pca2",
+        "autogyro-8m4",
+    ] {
         let o = autorotor(&["presets", "--show", name]);
         assert_ok(&o);
         let block = stdout(&o);
@@ -2751,6 +2763,57 @@ fn steady_commands_trim_a_teetering_hub() {
     let alpha = num(&by_lift["solved"]["value"]);
     assert!((alpha - 3.0).abs() < 1e-6, "α_s = {alpha}");
     assert!((num(&by_lift["trim"]["lift_n"]) - lift).abs() < 1e-6 * lift);
+}
+
+/// The `autogyro-8m4` preset (a real two-blade teetering rotor, docs/theory.md
+/// §17.8) in `examples/autogyro_level_flight.toml`: trimmed to the 450 kg MTOW
+/// at 30 and 40 m/s, the free autorotation carries the weight (1e-6) at a
+/// positive shaft angle that falls with speed, inside the research note's
+/// estimate for cruise, 350–420 rpm (docs/research/teetering_rotors.md §1, an
+/// estimate [E], not a measurement), with the coning the precone (2.4°) and the
+/// teeter amplitude inside the ±7° stops. Measured: 401.6 rpm at 7.00°, 407.0 rpm
+/// at 4.28°; teeter 1.85°, 2.26°.
+#[test]
+fn autogyro_preset_trims_to_weight_in_the_estimated_rpm_band() {
+    let tmp = TempDir::new().unwrap();
+    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/autogyro_level_flight.toml");
+    let text = fs::read_to_string(&example).unwrap();
+    let weight_n = 450.0 * 9.80665;
+    let mut last: Option<(f64, f64)> = None;
+    for v in [30, 40] {
+        let config = write(
+            tmp.path(),
+            &format!("v{v}.toml"),
+            &text.replace("airspeed_m_s = 30.0", &format!("airspeed_m_s = {v}.0")),
+        );
+        let t = trim_json(
+            &config,
+            &tmp.path().join(format!("v{v}")),
+            &["--load-factor", "1"],
+        );
+        assert_eq!(t["preset"], "autogyro-8m4", "{t}");
+        assert_eq!(t["equilibrium"]["stability"], "stable", "{t}");
+        let trim = &t["trim"];
+        assert!(
+            (num(&trim["lift_n"]) - weight_n).abs() < 1e-6 * weight_n,
+            "{t}"
+        );
+        let rpm = num(&trim["rotor_speed_rpm"]);
+        let alpha = num(&t["solved"]["value"]);
+        assert!((350.0..=420.0).contains(&rpm), "{v} m/s: {rpm} rpm");
+        assert!(alpha > 0.0 && alpha < 15.0, "{v} m/s: α_s = {alpha}°");
+        assert!((num(&trim["a0_deg"]) - 2.4).abs() < 1e-9, "{t}");
+        let teeter_deg = num(&trim["a1_deg"]).hypot(num(&trim["b1_deg"]));
+        assert!(
+            teeter_deg > 0.5 && teeter_deg < 7.0,
+            "{v} m/s: teeter {teeter_deg}°"
+        );
+        assert!(num(&trim["periodicity_residual_rad"]) < 1e-9, "{t}");
+        if let Some((rpm0, alpha0)) = last {
+            assert!(alpha < alpha0 && rpm > rpm0, "{v} m/s: {alpha}° {rpm} rpm");
+        }
+        last = Some((rpm, alpha));
+    }
 }
 
 /// Index of `name` in a CSV header line.

@@ -1,4 +1,4 @@
-//! `autorotor presets`: the paper's rotors (autorotor_core::model::presets), listed
+//! `autorotor presets`: the rotor presets (autorotor_core::model::presets), listed
 //! with their key numbers or printed as a pasteable TOML block. A preset's
 //! default section is its shipped polar (`kind = "shipped"`); its parametric
 //! section (`kind = "parametric"`) is the alternative.
@@ -55,16 +55,33 @@ fn describe(p: &Preset) -> String {
         ),
         None => "no flap stops".into(),
     };
+    let (stops, hub) = match r.teeter() {
+        None => (stops, String::new()),
+        Some(t) => (
+            "teetering hub".to_string(),
+            format!(
+                "    teetering hub: undersling u = {} m, precone {}°, delta3 {}°, {}\n",
+                sig(t.undersling_m, 3),
+                sig(rad_to_deg(t.precone_rad), 3),
+                sig(rad_to_deg(t.delta3_rad), 3),
+                match t.stops {
+                    Some(s) => format!("teeter stops ±{}°", sig(rad_to_deg(s.stop_rad), 3)),
+                    None => "no teeter stops".into(),
+                }
+            ),
+        ),
+    };
     format!(
         "{name:<18} {title}\n\
          {pad}blades {b}, R = {radius} m, c = {chord} m, e = {e} m, r_c = {rc} m, \
          sigma = {sigma}\n\
          {pad}I_h = {ih} kg·m², I_p = {ip} kg·m², W·d_CM = {wd} N·m, {stops}\n\
+         {hub}\
          {pad}Lock number {lock} at sea level (a = {a}/rad)\n\
          {pad}section: {note}\n\
          {pad}[airfoil] default: kind = \"shipped\", name = \"{polar}\", surface = \"{surface}\" ({polar_title}, 360°, Re 10⁴–10⁷)\n\
          {pad}[airfoil] alternative: kind = \"parametric\" ({parametric})\n\
-         {pad}paper's operating point: {op}; collective {theta}°\n\
+         {pad}operating point: {op}; collective {theta}°\n\
          {notes}",
         name = p.name,
         title = p.title,
@@ -81,6 +98,7 @@ fn describe(p: &Preset) -> String {
         lock = sig(lock, 3),
         a = sig(p.section.lift_slope_per_rad, 3),
         stops = stops,
+        hub = hub,
         note = p.section_note,
         polar = p.polar,
         polar_title = polar_title(p),
@@ -103,7 +121,8 @@ fn describe(p: &Preset) -> String {
 /// The text of `autorotor presets`.
 pub fn list() -> String {
     let mut out = String::from(
-        "Rotor presets (Niemi & Gowda, AIAA 2011-1191, and the PCA-2 autogiro of NACA TR 434/475);\n\
+        "Rotor presets (Niemi & Gowda, AIAA 2011-1191; the PCA-2 autogiro of NACA TR 434/475; the\n\
+         AutoGyro 8.4 m teetering rotor of docs/research/teetering_rotors.md);\n\
          use one with `preset = \"NAME\"`, or print it as TOML with `autorotor presets --show NAME`.\n\n",
     );
     for p in presets::all() {
@@ -139,8 +158,8 @@ pub fn show(name: &str) -> Result<String, AppError> {
          Section: {note}\n\
          [airfoil] below is the default, the shipped polar {polar} ({polar_title}); the\n\
          parametric alternative is commented out at the end.\n\
-         Paper's operating point: {op}\n\
-         The paper's collective for this rotor: collective_deg = {collective} in [maneuver].\n\
+         Operating point: {op}\n\
+         The collective for this rotor: collective_deg = {collective} in [maneuver].\n\
          Every value is explicit: use this block instead of `preset = \"{name}\"`,\n\
          and add the [initial] and [maneuver] tables.",
         name = p.name,

@@ -207,7 +207,7 @@ def test_a_run_away_stops_with_a_simulation_error_or_returns_its_history(tmp_pat
 
 
 def test_presets_and_channels():
-    assert {"model-3ft", "prototype-30ft", "pca2"} <= set(autorotor.presets())
+    assert {"model-3ft", "prototype-30ft", "pca2", "autogyro-8m4"} <= set(autorotor.presets())
     names = autorotor.channels(3)
     assert names[:3] == ["t_s", "azimuth_deg", "rotor_speed_rpm"]
     assert "beta_3_deg" in names and "beta_4_deg" not in names

@@ -13,11 +13,16 @@
 //! Blade masses follow the uniform-blade relation $M_b = 3I_h/L_b^2$ (they enter
 //! only the small $M_be^2$ and $lM_be$ terms).
 //!
+//! Two more rotors are not the paper's: the **PCA-2** autogiro (`pca2`, NACA TR 434
+//! and TR 475) and the **AutoGyro 8.4 m** two-blade teetering rotor of the MT-03,
+//! MTOsport and Calidus light gyroplanes (`autogyro-8m4`, docs/theory.md §17's hub;
+//! values and tags from docs/research/teetering_rotors.md §1).
+//!
 //! Sections: each preset names its **shipped polar** ([`Preset::polar`], a
 //! 360° multi-Re table of [`crate::airfoil::shipped`]; [`Preset::shipped_section`]
 //! loads it), the section a configuration with the preset uses by default:
 //! `naca0012` (3 ft model), `goe429` (6 ft model), `naca0015` (30 ft prototype),
-//! in the surface state its real blades had ([`Preset::surface`], the reasons in its
+//! `goe429` (PCA-2), `naca8h12` (AutoGyro 8.4 m), in the surface state its real blades had ([`Preset::surface`], the reasons in its
 //! `data_notes`): smooth for the 3 ft model, rough for the 6 ft model and the 30 ft
 //! prototype.
 //! [`Preset::section`] is the parametric alternative: a = 5.73/rad, stall 11° and
@@ -26,12 +31,12 @@
 //! section of §12's reference runs and of the core's tests.
 
 use crate::airfoil::{shipped, AirfoilError, ParametricAirfoil, Section, Surface};
-use crate::model::rotor::{FlapStops, Rotation, Rotor};
+use crate::model::rotor::{FlapStops, Hub, Rotation, Rotor, Teeter, TeeterStops};
 use crate::model::units::{
     deg_to_rad, ft_to_m, in_to_m, G0_M_S2, KG_M2_PER_SLUG_FT2, NM_PER_FT_LBF, N_PER_LBF,
 };
 
-/// A named rotor of the paper.
+/// A named rotor: the paper's three, the PCA-2 and a light gyroplane's teetering rotor.
 #[derive(Clone, Debug)]
 pub struct Preset {
     /// Short identifier, as [`find`] and configurations take it (e.g. `model-3ft`).
@@ -55,9 +60,10 @@ pub struct Preset {
     pub section_note: &'static str,
     /// Flags on the paper's data and how they were resolved (docs/theory.md §11).
     pub data_notes: &'static [&'static str],
-    /// The paper's collective for this rotor, rad.
+    /// The collective for this rotor, rad: the paper's, or the source's nominal value
+    /// (see [`Preset::data_notes`]).
     pub collective_rad: f64,
-    /// Operating point in the paper, in words.
+    /// Operating point in the paper (or the source), in words.
     pub operating_point: &'static str,
 }
 
@@ -226,7 +232,7 @@ pub fn all() -> Vec<Preset> {
         collective_rad: deg_to_rad(6.0),
         operating_point: "380 rpm, mu = 0.2, CT = 0.005, shaft angle 4 deg (V = 36.5 m/s)",
     };
-    vec![model_3ft, model_6ft, prototype_30ft, pca2()]
+    vec![model_3ft, model_6ft, prototype_30ft, pca2(), autogyro_8m4()]
 }
 
 /// The Pitcairn PCA-2 autogiro's rotor (the flight tests of NACA TR 434 and
@@ -280,6 +286,123 @@ fn pca2() -> Preset {
         ],
         collective_rad: deg_to_rad(2.0),
         operating_point: "steady glides at 4000 ft, 141-143 rpm, mu = 0.11-0.68 (TR 475)",
+    }
+}
+
+/// The AutoGyro GmbH 8.4 m two-blade teetering rotor (MT-03, MTOsport, Calidus;
+/// RotorSport UK licence builds), Rotor System II (red end caps), on a teetering hub
+/// (docs/theory.md §17). Every value from docs/research/teetering_rotors.md §1 with its
+/// tag there: [V] read in a handbook, [E] estimated (method in the data notes).
+///
+/// Mass properties: a uniform blade of mass $m_b$ = 13 kg from the root cutout
+/// $r_0$ = 0.30 m to the tip, so $I_h = m_b(R^2 + Rr_0 + r_0^2)/3$ and
+/// $S_\beta = m_b(R + r_0)/2$ about the shaft; the undersling
+/// $u = (S_\beta/m_b)\sin\beta_p$ puts the coned pair's centre of mass on the teeter
+/// axis (docs/theory.md §17.1).
+fn autogyro_8m4() -> Preset {
+    let radius_m = 4.20;
+    let root_cutout_m = 0.30;
+    let blade_mass_kg = 13.0;
+    let precone_rad = deg_to_rad(2.4);
+    let flap_inertia_kg_m2 = blade_mass_kg
+        * (radius_m * radius_m + radius_m * root_cutout_m + root_cutout_m * root_cutout_m)
+        / 3.0;
+    let first_moment_kg_m = blade_mass_kg * (radius_m + root_cutout_m) / 2.0;
+    let cg_radius_m = first_moment_kg_m / blade_mass_kg;
+    // Teeter-stop contact: a contact model, not data (as the 3 ft model's flap stops):
+    // frequency 8× a nominal 380 rpm (39.8 rad/s, inside the estimated 350–420 rpm)
+    // on the pair's teeter inertia 2·I_h, damping ratio 0.5.
+    let omega_ref_rad_s = 380.0 * std::f64::consts::PI / 30.0;
+    let teeter_inertia_kg_m2 = 2.0 * flap_inertia_kg_m2;
+    let rotor = Rotor {
+        blades: 2,
+        radius_m,
+        chord_m: 0.20,
+        root_cutout_m,
+        hinge_offset_m: 0.0,
+        twist_rad: 0.0,
+        tip_loss: 0.97,
+        flap_inertia_kg_m2,
+        blade_weight_moment_nm: first_moment_kg_m * G0_M_S2,
+        blade_mass_kg,
+        polar_inertia_kg_m2: 165.0,
+        pivot_distance_m: 0.0,
+        flap_stops: None,
+        rotation: Rotation::CounterClockwise,
+        hub: Hub::Teetering(Teeter {
+            undersling_m: cg_radius_m * precone_rad.sin(),
+            precone_rad,
+            delta3_rad: 0.0,
+            stops: Some(TeeterStops {
+                stop_rad: deg_to_rad(7.0),
+                stiffness_nm_rad: teeter_inertia_kg_m2 * (8.0 * omega_ref_rad_s).powi(2),
+                damping_nm_s_rad: 2.0 * 0.5 * teeter_inertia_kg_m2 * 8.0 * omega_ref_rad_s,
+            }),
+            spring_nm_rad: 0.0,
+            damper_nm_s_rad: 0.0,
+        }),
+    };
+    Preset {
+        name: "autogyro-8m4",
+        title:
+            "AutoGyro 8.4 m two-blade teetering rotor (MT-03, MTOsport, Calidus), Rotor System II",
+        source:
+            "AutoGyro GmbH and RotorSport UK handbooks via docs/research/teetering_rotors.md §1 \
+                 ([V] read there, [E] estimated); hub: docs/theory.md §17",
+        rotor,
+        polar: "naca8h12",
+        surface: Surface::Rough,
+        section: ParametricAirfoil::default(),
+        section_note:
+            "NACA 8-H-12 type, cambered [E]; default: shipped NeuralFoil polar naca8h12; \
+                       parametric alternative: the symmetric §12 polar (a NACA 0015-like \
+                       stand-in that ignores the camber: zero lift at 0° instead of about -1.2°)",
+        data_notes: &[
+            "source: docs/research/teetering_rotors.md §1 (AutoGyro GmbH and RotorSport UK \
+             handbooks for the MT-03, MTOsport and Calidus); [V] = read in the handbook named \
+             there, [E] = estimated",
+            "b = 2 on a teetering hub [V: Calidus POH §8.15, \"teeter block\"]; R = 4.20 m \
+             [V: \"Autogyro 8,4m\", RotorSport MT-03 and MTOsport handbooks; disc 55.4 m²]",
+            "c = 0.20 m [E: a manufacturer figure not found in any document read]; root \
+             cutout 0.30 m [E: from the hub-bar and blade-clamp layout, no dimension given]; \
+             twist 0 [E: a constant-section extrusion]; tip loss 0.97 (the paper's B, as the \
+             other presets)",
+            "precone 2.4° per blade [V: MTOsport POH §8.15.2, \"design coning angle of 2.4deg \
+             per side\"]; teeter stops ±7° [V: Calidus POH p. 8-7, \"nominal teeter angle is \
+             +/-7deg\"]; their contact stiffness and damping are a contact model (8× a \
+             nominal 380 rpm on 2·I_h, damping ratio 0.5), not data",
+            "blade mass 13 kg [E from V: (31 kg Rotor System II [V] − about 5 kg hub bar and \
+             teeter block [E]) / 2]; a uniform blade from 0.30 m to the tip: I_h = 82.3 kg·m² \
+             about the teeter axis [E], W·d_CM = 286.8 N·m (c.g. at 2.25 m) [E]; Lock number \
+             5.3 (sea level, a = 5.7/rad)",
+            "polar inertia 165 kg·m² [E: 2·I_h plus the hub, leaving 0.7 kg·m² for the hub bar]; \
+             same order as the 8.5 m Averso rotor's 210 kg·m² [V, forum]",
+            "undersling u = r_cg·sin(precone) = 0.094 m [E]: the root line (hub-bar centre) \
+             0.094 m below the teeter axis (u > 0 in docs/theory.md §17.1), so the coned \
+             pair's centre of mass lies on the axis; the design rule of a tall teeter block \
+             [2nd: rotaryforum], the measured value not found",
+            "delta3 = 0 [E: a plain teeter bolt normal to the hub bar]; no teeter spring or \
+             damper; direction of rotation not found (ccw assumed: only lateral outputs \
+             change sign)",
+            "surface: rough (transition fixed near the leading edge): painted extruded \
+             aluminium blades in service, as for the 30 ft prototype; the section is NACA \
+             8-H-12 type [E: the Sapa extrusion note's \"very asymmetrical profile\"; the \
+             section of Bensen's metal blades and the Averso rotor], its polar our NeuralFoil \
+             one (camber 3.5 %, zero lift at about -1.2°, c_m ≈ +0.007 at Re 10⁶); in reverse \
+             flow the 360° model ignores the camber (c_l(180°) = 0)",
+            "collective 1.5° [E]: the AutoGyro blade pitch was not found; 1.5° is the built-in \
+             pitch of the Bensen B-8M's 8-H-12 blades [2nd, §3 of the research note], the only \
+             such value found for a two-blade 8-H-12 rotor",
+            "rotor rpm limits not found (POH Section 2 not readable); prerotation to about \
+             200 rpm, take-off 250–280 rpm [V, AAIB reports; 2nd]; in flight an estimated \
+             350–420 rpm [E]",
+            "aircraft (not part of the preset, use [aircraft] mass_kg): MTOW 450 kg (500 kg \
+             with a modification) [V: UK CAA TADS BG 01]; cruise 110–130 km/h (30–36 m/s) \
+             [V: MT-03]",
+        ],
+        collective_rad: deg_to_rad(1.5),
+        operating_point: "not published: MTOW 450 kg, cruise 30–36 m/s (MT-03), an estimated \
+                          350–420 rpm",
     }
 }
 
@@ -354,15 +477,57 @@ mod tests {
         assert_eq!(p.polar, "goe429");
     }
 
+    /// The AutoGyro 8.4 m preset: the values of docs/research/teetering_rotors.md §1
+    /// (its suggested preset: I_h ≈ 82 kg·m², I_p ≈ 165 kg·m², u ≈ 0.094 m, Lock number
+    /// ≈ 5.3 with a = 5.7/rad), a valid teetering hub whose coned pair has its centre of
+    /// mass on the teeter axis (docs/theory.md §17.1), σ = 0.0303.
+    #[test]
+    fn autogyro_preset_is_a_consistent_teetering_rotor() {
+        let p = find("autogyro-8m4").unwrap();
+        let r = &p.rotor;
+        r.validate().unwrap();
+        let t = r.teeter().expect("a teetering hub");
+        assert_eq!((r.blades, r.hinge_offset_m, r.twist_rad), (2, 0.0, 0.0));
+        assert_eq!((r.radius_m, r.chord_m, r.root_cutout_m), (4.2, 0.2, 0.3));
+        assert_eq!(r.blade_mass_kg, 13.0);
+        assert!((r.flap_inertia_kg_m2 - 82.29).abs() < 0.01);
+        assert!((r.first_moment_kg_m() - 29.25).abs() < 1e-9);
+        assert_eq!(r.polar_inertia_kg_m2, 165.0);
+        assert!(r.hub_polar_inertia_kg_m2() > 0.0 && r.hub_polar_inertia_kg_m2() < 1.0);
+        assert!((t.precone_rad.to_degrees() - 2.4).abs() < 1e-12);
+        assert!((t.undersling_m - 0.0942).abs() < 1e-4);
+        // The pair's c.g. along the beam normal: −u + (S_β/M_b)·sin β_p = 0.
+        let cg = -t.undersling_m + r.first_moment_kg_m() / r.blade_mass_kg * t.precone_rad.sin();
+        assert!(cg.abs() < 1e-15);
+        assert_eq!(t.delta3_rad, 0.0);
+        assert!((t.stops.unwrap().stop_rad.to_degrees() - 7.0).abs() < 1e-12);
+        assert!(r.flap_stops.is_none());
+        let rho = Atmosphere::sea_level().density_kg_m3;
+        assert!((r.lock_number(rho, 5.7) - 5.28).abs() < 0.01);
+        assert!((r.solidity() - 0.0303).abs() < 1e-4);
+        assert!((r.disk_area_m2() - 55.4).abs() < 0.05);
+        // Uniform blade from r_0: I_h exceeds S_β²/M_b (radius of gyration beyond the c.g.).
+        let s = r.first_moment_kg_m();
+        assert!(r.flap_inertia_kg_m2 > s * s / r.blade_mass_kg);
+        assert!((p.collective_rad.to_degrees() - 1.5).abs() < 1e-12);
+        for tag in ["[V", "[E", "teetering_rotors.md", "not found"] {
+            assert!(p.data_notes.iter().any(|n| n.contains(tag)), "{tag}");
+        }
+    }
+
     #[test]
     fn presets_name_shipped_polars() {
         let polars: Vec<&str> = all().iter().map(|p| p.polar).collect();
-        assert_eq!(polars, ["naca0012", "goe429", "naca0015", "goe429"]);
+        assert_eq!(
+            polars,
+            ["naca0012", "goe429", "naca0015", "goe429", "naca8h12"]
+        );
         let surfaces: Vec<Surface> = all().iter().map(|p| p.surface).collect();
         assert_eq!(
             surfaces,
             [
                 Surface::Smooth,
+                Surface::Rough,
                 Surface::Rough,
                 Surface::Rough,
                 Surface::Rough
