@@ -2816,6 +2816,60 @@ fn autogyro_preset_trims_to_weight_in_the_estimated_rpm_band() {
     }
 }
 
+/// A teetering hub's initial state from `initial.flap_deg` and
+/// `initial.flap_rate_deg_s` (docs/theory.md §17.1): the teeter angle and rate
+/// are half the blades' differences, (β_1 − β_2)/2; each blade then starts at
+/// precone ± β_T, so the blades' mean is not a state and a number (all blades)
+/// gives β_T = 0 whatever its value.
+#[test]
+fn teetering_initial_teeter_is_half_the_blades_difference() {
+    let tmp = TempDir::new().unwrap();
+    let first_row = |name: &str, flap: &str, rate: &str| {
+        let text = TEETER
+            .replace("settle_revs = 2", "settle_revs = 0")
+            .replace(
+                "flap_deg = 2.0",
+                &format!("flap_deg = {flap}\nflap_rate_deg_s = {rate}"),
+            );
+        let config = write(tmp.path(), &format!("{name}.toml"), &text);
+        let out = tmp.path().join(name);
+        assert_ok(&simulate(&config, &out));
+        let history = fs::read_to_string(out.join("history.csv")).unwrap();
+        let mut lines = history.lines();
+        let header = lines.next().unwrap().to_string();
+        let v: Vec<f64> = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .map(|c| c.parse().unwrap())
+            .collect();
+        let at = |col: &str| v[column(&header, col)];
+        (
+            at("t_s"),
+            at("teeter_deg"),
+            at("teeter_rate_deg_s"),
+            at("beta_1_deg"),
+            at("beta_2_deg"),
+        )
+    };
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (1.0 + b.abs());
+    // Precone 2°: blades at 3.5° and 0.5° are the beam teetered by 1.5°.
+    let (t, teeter, rate, b1, b2) = first_row("pair", "[3.5, 0.5]", "[20.0, -20.0]");
+    assert_eq!(t, 0.0);
+    assert!(close(teeter, 1.5) && close(rate, 20.0), "{teeter} {rate}");
+    assert!(close(b1, 3.5) && close(b2, 0.5), "{b1} {b2}");
+    // Mean 4° with the same difference: the same state (the mean is the precone).
+    let (_, teeter, _, b1, b2) = first_row("mean", "[5.5, 2.5]", "20.0");
+    assert!(
+        close(teeter, 1.5) && close(b1, 3.5) && close(b2, 0.5),
+        "{teeter} {b1} {b2}"
+    );
+    // A number: no teeter, both blades at the precone.
+    let (_, teeter, rate, b1, b2) = first_row("all", "5.0", "10.0");
+    assert!(close(teeter, 0.0) && close(rate, 0.0), "{teeter} {rate}");
+    assert!(close(b1, 2.0) && close(b2, 2.0), "{b1} {b2}");
+}
+
 /// Index of `name` in a CSV header line.
 fn column(header: &str, name: &str) -> usize {
     header
