@@ -2870,6 +2870,23 @@ fn teetering_initial_teeter_is_half_the_blades_difference() {
     assert!(close(b1, 2.0) && close(b2, 2.0), "{b1} {b2}");
 }
 
+/// `model.flap_equation = "simple"` does not apply to a teetering hub (its
+/// teeter equation is always the full one, docs/theory.md §17.3): accepted,
+/// and the trim is the same bit for bit (the key text says so).
+#[test]
+fn teetering_hub_ignores_the_simple_flap_equation() {
+    let tmp = TempDir::new().unwrap();
+    let full = write(tmp.path(), "full.toml", TEETER);
+    let simple = write(
+        tmp.path(),
+        "simple.toml",
+        &format!("{TEETER}\n[model]\nflap_equation = \"simple\"\n"),
+    );
+    let a = trim_json(&full, &tmp.path().join("full"), &["--rpm", "350"]);
+    let b = trim_json(&simple, &tmp.path().join("simple"), &["--rpm", "350"]);
+    assert_eq!(a["trim"], b["trim"]);
+}
+
 /// Index of `name` in a CSV header line.
 fn column(header: &str, name: &str) -> usize {
     header

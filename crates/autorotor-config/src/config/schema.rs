@@ -81,7 +81,7 @@ pub const KEYS: &[KeyInfo] = &[
     k("atmosphere.altitude_m", "ISA altitude", "m", "−1000 m to 20000 m", "0 (ISA sea level)"),
     k("atmosphere.density_kg_m3", "air density ρ", "kg/m³", "> 0 and ≤ 10 kg/m³", "ISA at altitude_m (give density and viscosity together)"),
     k("atmosphere.kinematic_viscosity_m2_s", "kinematic viscosity ν", "m²/s", "> 0 and ≤ 1 m²/s", "ISA at altitude_m (give density and viscosity together)"),
-    k("model.flap_equation", "flapping equation", "", "\"full\" or \"simple\"", "\"full\""),
+    k("model.flap_equation", "flapping equation of an articulated hub (a teetering hub always uses its full teeter equation, docs/theory.md §17.3: the key is accepted and has no effect there)", "", "\"full\" or \"simple\"", "\"full\""),
     k("model.rotor_speed_equation", "rotor-speed equation", "", "\"full\", \"simple\" or \"fixed\"", "\"full\""),
     k("model.inflow", "inflow model: uniform Pitt–Peters lag, three-state harmonic Pitt–Peters, quasi-static Glauert, Glauert with Drees' linear distribution, or prescribed", "", "\"pitt-peters\", \"pitt-peters-harmonic\", \"quasi-static\", \"drees\" or \"prescribed\"", "\"pitt-peters-harmonic\""),
     k("model.induced_velocity_m_s", "prescribed induced velocity v_i, positive down (only with inflow = \"prescribed\")", "m/s", "|v_i| ≤ 1000 m/s", "0"),
