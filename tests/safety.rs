@@ -587,3 +587,45 @@ fn regress_pushover_pilot_example() {
         j["hump"]
     );
 }
+
+/// examples/autogyro_pushover.toml (our own result, pinned): the teetering
+/// rotor of a 450 kg gyroplane pushed to 0 g comes within 0.2° of its teeter
+/// stops; pushed to −0.2 g it hits them, blade 1 over the tail.
+#[test]
+fn regress_autogyro_pushover_example() {
+    let tmp = TempDir::new().unwrap();
+    let config = Path::new(ROOT).join("examples/autogyro_pushover.toml");
+    let o = autorotor(&["safety", path_str(&config), "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let j = json(&stdout(&o));
+    assert_eq!(j["verdict"], "marginal", "{j}");
+    assert_eq!(j["findings"][0]["rule"], "near_stop", "{j}");
+    assert_eq!(j["stop_margin_stop"], "teeter");
+    assert!(
+        (num(&j["stop_margin_deg"]) - 0.18).abs() < 0.01,
+        "{}",
+        j["stop_margin_deg"]
+    );
+    assert!(
+        (num(&j["rotor_speed"]["min_rpm"]) - 357.9).abs() < 0.05,
+        "{}",
+        j["rotor_speed"]
+    );
+    let harder = fs::read_to_string(&config)
+        .unwrap()
+        .replace("depth = 1.0, start_s", "depth = 1.2, start_s");
+    let o = autorotor(&[
+        "safety",
+        path_str(&write(tmp.path(), "harder.toml", &harder)),
+        "--json",
+    ]);
+    let j = json(&stdout(&o));
+    assert_eq!(j["verdict"], "unsafe");
+    let c = &j["contacts"][0];
+    assert_eq!(
+        (c["stop"].as_str(), c["blade"].as_u64()),
+        (Some("teeter"), Some(1)),
+        "{c}"
+    );
+    assert!((num(&c["start_t_s"]) - 1.340).abs() < 0.002, "{c}");
+}
