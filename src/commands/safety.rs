@@ -29,9 +29,8 @@ pub fn run(args: &SafetyArgs) -> Result<(), AppError> {
             Err(s) => (s.safety, Some(AppError::Simulation(s.error))),
         },
         None => {
-            let memory = run::run_in_memory(&setup, res, judging);
-            let stopped = memory.stopped.map(AppError::Simulation);
-            (memory.safety, stopped)
+            let (safety, stopped) = run::safety_only(&setup, judging);
+            (safety, stopped.map(AppError::Simulation))
         }
     };
     if args.json {

@@ -23,7 +23,7 @@ use autorotor_config::steady::trim::{SolvedInput, TrimFile};
 use autorotor_config::steady::SteadyInputs;
 use autorotor_config::{build, load_text, overrides, steady, Loaded, Purpose};
 use autorotor_core::steady::equilibria::TrimInput;
-use autorotor_report::run::{run_in_memory, Judging};
+use autorotor_report::run::{run_in_memory, safety_only, Judging};
 use autorotor_report::sweep::grid::{Axis, Shard};
 use autorotor_report::sweep::part::Part;
 use autorotor_report::sweep::{Analysis, ArgNames, Source as SweepSource, MAX_JOBS};
@@ -200,6 +200,34 @@ struct Simulated {
     azimuth: [Vec<f64>; 4],
     summary_json: String,
     stopped: Option<String>,
+}
+
+/// Run a time simulation and judge it as `autorotor safety --json` does
+/// (with the hump speed at the final inputs when the configuration has an
+/// `[equilibria]` range): (the safety JSON text, why the run stopped or None).
+#[pyfunction]
+fn safety(
+    py: Python<'_>,
+    name: String,
+    text: String,
+    base_dir: String,
+    overrides: &Bound<'_, PyList>,
+) -> PyResult<(String, Option<String>)> {
+    let src = Source::new(name, text, base_dir, overrides)?;
+    py.detach(move || -> Result<(String, Option<String>), AppError> {
+        let loaded = src.load(Purpose::Simulate)?;
+        let setup = build::build(&loaded.resolved, &loaded.src)?;
+        let steady_setup = autorotor_config::steady::setup(&loaded).ok();
+        let judging = Judging {
+            hump: steady_setup.as_ref(),
+        };
+        let (safety, stopped) = safety_only(&setup, judging);
+        Ok((
+            autorotor_config::format::json_pretty(&safety.to_json(judging.hump.is_some())),
+            stopped.map(|e| e.to_string()),
+        ))
+    })
+    .map_err(py_error)
 }
 
 /// Run a time simulation: (channels, columns, azimuth columns, summary JSON
@@ -650,6 +678,7 @@ fn _autorotor(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("UnsolvedError", py.get_type::<UnsolvedError>())?;
     m.add_function(wrap_pyfunction!(resolve, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(safety, m)?)?;
     m.add_function(wrap_pyfunction!(trim, m)?)?;
     m.add_function(wrap_pyfunction!(torque_curve, m)?)?;
     m.add_function(wrap_pyfunction!(hump, m)?)?;

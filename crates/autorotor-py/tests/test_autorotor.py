@@ -502,3 +502,29 @@ def test_the_teetering_pushover_example_draws_the_cli_run(tmp_path):
         "--quiet")
     summary = json.loads((out / "summary.json").read_text())
     assert f"{summary['rotor_speed']['min_rpm']:.1f} rpm" in r.stdout, r.stdout
+
+
+def test_safety_is_the_cli_verdict_and_an_envelope_is_the_cli_sweep(tmp_path):
+    example = ROOT / "examples" / "autogyro_pushover.toml"
+    verdict = autorotor.safety(example)
+    assert json.loads(cli("safety", str(example), "--json").stdout) == {
+        k: v for k, v in verdict.items() if k != "stopped"
+    }
+    assert verdict["verdict"] == "marginal" and verdict["stopped"] is None
+    assert verdict["findings"][0]["rule"] == "near_stop"
+    # The envelope through the sweep of the "safety" analysis.
+    s = autorotor.load(example, overrides={"maneuver.duration_s": 3.0})
+    grid = {"maneuver.load_factor.dip.depth": [0.5, 1.2]}
+    whole = autorotor.sweep(s, "safety", grid, jobs=2)
+    out = tmp_path / "env"
+    config = tmp_path / "short.toml"
+    config.write_text(s.resolved_toml())
+    cli("envelope", str(config), "--values=maneuver.load_factor.dip.depth=0.5,1.2",
+        "--out", str(out), "--quiet")
+    assert whole["csv"] == (out / "sweep.csv").read_text()
+    rows = json.loads(whole["json"])["rows"]
+    # Cut to 3 s, the gentle push has not recovered its rotor speed yet; the
+    # push to −0.2 g puts blade 1 on the teeter stop.
+    assert [r["verdict"] for r in rows] == ["marginal", "unsafe"]
+    assert rows[0]["rule"] == "not_recovered" and rows[0]["stop_contacts"] == 0
+    assert rows[1]["rule"] == "stop_contact" and rows[1]["first_contact_blade"] == 1

@@ -50,6 +50,7 @@ __all__ = [
     "merge",
     "min_shaft_angle",
     "presets",
+    "safety",
     "simulate",
     "sweep",
     "torque_curve",
@@ -180,6 +181,24 @@ def simulate(scenario: Union[Scenario, str, os.PathLike], check: bool = True) ->
     return Run(history, azimuth, json.loads(text), text, stopped)
 
 
+def safety(scenario: Union[Scenario, str, os.PathLike], check: bool = True) -> Dict[str, Any]:
+    """Run the time simulation and judge it (``autorotor safety --json``,
+    docs/theory.md §18): the verdict ("safe", "marginal" or "unsafe"), the
+    rule behind it and every finding, the per-revolution and instantaneous
+    rotor speed and load factor, the margins to ``[limits]``, the flap over
+    the tail and the nose, every stop contact, the recovery time and the hump
+    speed at the run's final inputs. A run the engine stops raises
+    :class:`SimulationError`; with ``check=False`` its (unsafe) verdict is
+    returned with ``"stopped"`` saying why."""
+    s = scenario if isinstance(scenario, Scenario) else load(scenario)
+    text, stopped = _autorotor.safety(*s._args())
+    if stopped is not None and check:
+        raise SimulationError(stopped)
+    result = json.loads(text)
+    result["stopped"] = stopped
+    return result
+
+
 def trim(
     scenario: Union[Scenario, str, os.PathLike],
     rpm: Optional[float] = None,
@@ -272,7 +291,8 @@ def sweep(
     jobs: Optional[int] = None,
     shard: Optional[Tuple[int, int]] = None,
 ) -> Dict[str, str]:
-    """A steady analysis ("autorotation", "trim" or "equilibria") at every point
+    """An analysis ("autorotation", "trim", "equilibria", "level-flight", or
+    "safety": a time simulation and its verdict, ``autorotor envelope``) at every point
     of ``grid`` (``{dotted key: values}``; the product of the axes in their
     order, the last varying fastest), as ``autorotor sweep --values KEY=V1,V2,…``
     on ``jobs`` threads. Returns the texts of the CLI's files:
@@ -283,7 +303,7 @@ def sweep(
     s = scenario if isinstance(scenario, Scenario) else load(scenario)
     name, text, base_dir, overrides = s._args()
     if overrides:
-        text = s.resolved_toml("steady")
+        text = s.resolved_toml("simulate" if analysis == "safety" else "steady")
     axes = [(key, [float(v) for v in values]) for key, values in grid.items()]
     return dict(_autorotor.sweep(name, text, base_dir, analysis, axes, jobs, shard))
 

@@ -21,6 +21,9 @@ def simulate(
     str,
     Optional[str],
 ]: ...
+def safety(
+    name: str, text: str, base_dir: str, overrides: _Overrides
+) -> Tuple[str, Optional[str]]: ...
 def trim(
     name: str,
     text: str,
