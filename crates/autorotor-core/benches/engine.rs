@@ -243,3 +243,68 @@ fn fig14_by_model(bencher: divan::Bencher, name: &str) {
     m.options = options_named(name);
     bench_fig14(bencher, &m);
 }
+
+/// The Fig. 14-like manoeuvre judged as every run is (the safety monitor
+/// evaluating the loads at every step): one point of an envelope map.
+#[divan::bench(sample_count = 10)]
+fn fig14_with_safety_monitor(bencher: divan::Bencher) {
+    use autorotor_core::safety::{SafetyLimits, SafetyMonitor, SafetyRules};
+    let m = model(Section::Parametric(ParametricAirfoil::default()));
+    let man = fig14();
+    let om0 = rpm_to_rad_s(380.0);
+    let init = InitialConditions::uniform(3, om0, 0.06);
+    let spec = SimulationSpec::for_rotor_speed(6.0, om0);
+    bencher.bench_local(|| {
+        let mut monitor = SafetyMonitor::new(&m, SafetyLimits::default(), &SafetyRules::default());
+        simulate(&m, &man, &init, &spec, &mut monitor).unwrap();
+        monitor.finish().rotor_speed_min.value
+    });
+}
+
+/// A 6 s pushover to 0.1 g flown by the load-factor pilot along its flight
+/// path (docs/theory.md §20), with the safety monitor.
+#[divan::bench(sample_count = 10)]
+fn pilot_pushover_6s(bencher: divan::Bencher) {
+    use autorotor_core::pilot::{LoadFactorPilot, PilotFeedback, PilotGains};
+    use autorotor_core::safety::{SafetyLimits, SafetyMonitor, SafetyRules};
+    use autorotor_core::simulate::Both;
+    let m = model(Section::Parametric(ParametricAirfoil::default()));
+    let man = Maneuver::steady(deg_to_rad(4.0), 36.48, deg_to_rad(6.0));
+    let om0 = rpm_to_rad_s(380.0);
+    let init = InitialConditions::uniform(3, om0, 0.06);
+    let spec = SimulationSpec::for_rotor_speed(6.0, om0);
+    let gains = PilotGains {
+        proportional_rad: deg_to_rad(20.0),
+        integral_rad_s: deg_to_rad(80.0),
+        response_rad_s: 2.0 * std::f64::consts::PI * 2.0,
+        damping_ratio: 0.7,
+        feel_lag_s: 0.1,
+        shaft_angle_range_rad: (deg_to_rad(-30.0), deg_to_rad(30.0)),
+    };
+    let target = Schedule::Dip(Dip {
+        base: 1.0,
+        depth: 0.9,
+        start_s: 0.5,
+        down_s: 0.3,
+        hold_s: 1.0,
+        up_s: 0.3,
+    });
+    bencher.bench_local(|| {
+        let pilot = LoadFactorPilot::new(man.clone(), target.clone(), 1270.0, gains, true);
+        let limits = SafetyLimits {
+            aircraft_mass_kg: Some(1270.0),
+            ..SafetyLimits::default()
+        };
+        let mut monitor = SafetyMonitor::new(&m, limits, &SafetyRules::default());
+        let mut feedback = PilotFeedback(&pilot);
+        simulate(
+            &m,
+            &pilot,
+            &init,
+            &spec,
+            &mut Both(&mut feedback, &mut monitor),
+        )
+        .unwrap();
+        monitor.finish().rotor_speed_min.value
+    });
+}
