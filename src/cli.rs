@@ -73,7 +73,7 @@ Run a steady analysis at every point of a grid of configuration values.
 Each axis is `--param KEY=START:STOP:STEP` (START, START+STEP, … up to STOP) or
 `--values KEY=V1,V2,…`, KEY any dotted key with a number (`maneuver.shaft_angle_deg`,
 `atmosphere.density_kg_m3`, `rotor.hinge_offset_m`, `airfoil.cd0`, …). Each value
-is written into the configuration as if it were in the file, and every point is
+is set in the configuration as if it were in the file, and every point is
 resolved and checked like a configuration of its own. The analyses are steady: they
 hold every schedule at its value at t = 0, so keys they never read (a dip's depth
 or timing, a table's knot times, maneuver.duration_s, numerics.settle_revs and
@@ -93,7 +93,7 @@ Writes into DIR:
                       180° (…, hump_speed_rpm for equilibria) and error; a failed point
                       has empty numbers and its error
   sweep.json          the grid definition and the same rows
-  sweep.config.toml   the configuration the values were written into (the input,
+  sweep.config.toml   the configuration the values were set in (the input,
                       airfoil paths made absolute): the same sweep of it reproduces
                       the files byte for byte
 Points run in parallel (--jobs); the files are the same whatever the number of

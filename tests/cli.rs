@@ -1341,6 +1341,52 @@ fn equilibria_sweep_over_an_integer_key() {
     );
 }
 
+/// A grid value out of range (issue 11: set on the typed configuration, no
+/// TOML written): the message names the grid point, the key and the value,
+/// and the snippet shows the grid's `key = value` line; a file key it
+/// crosses is shown at its line of the file. Exit code 2.
+#[test]
+fn grid_value_errors_point_at_the_grid_value() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "steady.toml", STEADY);
+    let out = tmp.path().join("out");
+    let sweep_err = |axis: &str| {
+        let o = autorotor(&[
+            "sweep",
+            path_str(&config),
+            "--values",
+            axis,
+            "--analysis",
+            "trim",
+            "--out",
+            path_str(&out),
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+        (stderr_joined(&o), stderr(&o))
+    };
+    let (joined, raw) = sweep_err("rotor.radius_m=4,-1");
+    assert!(
+        joined.contains(
+            "grid point 1 (rotor.radius_m = -1): rotor.radius_m (override): -1 m is out of range: \
+             must be > 0 and < 100 m"
+        ),
+        "{raw}"
+    );
+    assert!(raw.contains("[--param/--values:1:18]"), "{raw}");
+    assert!(raw.contains("rotor.radius_m = -1.0"), "{raw}");
+    let (joined, raw) = sweep_err("equilibria.min_rotor_speed_rpm=500");
+    assert!(
+        joined.contains("equilibria.max_rotor_speed_rpm (line 24, column 23): 430 rpm"),
+        "{raw}"
+    );
+    assert!(
+        joined.contains("must be > equilibria.min_rotor_speed_rpm = 500 rpm"),
+        "{raw}"
+    );
+    assert!(raw.contains("steady.toml:24:23]"), "{raw}");
+    assert!(!out.exists());
+}
+
 #[test]
 fn bad_flags_and_grid_values_are_input_errors() {
     let tmp = TempDir::new().unwrap();

@@ -17,7 +17,7 @@ use std::process::ExitCode;
 use autorotor_core::simulate::SimulationError;
 use miette::{Diagnostic, LabeledSpan, NamedSource, SourceCode};
 
-use crate::source::ConfigSource;
+use crate::source::{within, ConfigSource, Spot};
 
 /// A problem with the configuration (or an airfoil file it names), located
 /// in a source text.
@@ -36,35 +36,50 @@ pub struct ConfigError {
 }
 
 impl ConfigError {
-    /// An error about `key`, located at `span` in `src`. The message reads
-    /// "`key` (line N): what".
+    /// An error about `key`, located at `spot` in `src`. The message reads
+    /// "`key` (line N, column M): what" at a span of the file, and
+    /// "`key` (override): what" at an override that sets `key` (the snippet
+    /// then shows the overrides' `key = value` lines).
     pub fn at(
         src: &ConfigSource,
-        span: Option<Range<usize>>,
+        spot: Option<Spot>,
         key: &str,
         what: impl Into<String>,
         label: impl Into<String>,
     ) -> ConfigError {
         let what = what.into();
-        let message = match &span {
-            Some(s) => {
+        // Where the message says it is, the span and the text shown there.
+        let (place, span, source) = match spot {
+            Some(Spot::File(s)) => {
                 let (line, col) = src.line_col(s.start);
-                if key.is_empty() {
-                    format!("line {line}, column {col}: {what}")
-                } else {
-                    format!("{key} (line {line}, column {col}): {what}")
-                }
+                let source = NamedSource::new(&src.name, src.text().to_string());
+                (
+                    Some(format!("line {line}, column {col}")),
+                    Some(s),
+                    Some(source),
+                )
             }
-            None if key.is_empty() => what,
-            None => format!("{key}: {what}"),
+            Some(Spot::Override(i)) => match src.shown_override(i) {
+                Some((by, text, path, value)) => (
+                    within(key, path).then(|| "override".to_string()),
+                    Some(value),
+                    Some(NamedSource::new(by, text.to_string())),
+                ),
+                None => (None, None, None),
+            },
+            None => (None, None, None),
+        };
+        let message = match (key.is_empty(), place) {
+            (true, Some(place)) => format!("{place}: {what}"),
+            (true, None) => what,
+            (false, Some(place)) => format!("{key} ({place}): {what}"),
+            (false, None) => format!("{key}: {what}"),
         };
         ConfigError {
             message,
             label: label.into(),
             span,
-            source: Some(Box::new(
-                NamedSource::new(&src.name, src.text.clone()).with_language("TOML"),
-            )),
+            source: source.map(|s| Box::new(s.with_language("TOML"))),
             help: None,
         }
     }

@@ -4,8 +4,10 @@
 //! read with line-accurate errors ([`source`], [`error`]), checked against
 //! the one key registry ([`schema`]), resolved with its defaults and preset
 //! values ([`Resolved`]) and built into the core's SI types
-//! ([`build::RunSetup`]). Around it: dotted-key overrides of a scenario
-//! ([`overrides`], used by sweeps and the paper reproduction), the recipes of
+//! ([`build::RunSetup`]). Around it: dotted-key overrides of a scenario,
+//! set on its typed raw values before resolution ([`overrides`],
+//! [`Parsed::load_with`]: sweeps, the Python package and the paper
+//! reproduction), the recipes of
 //! the steady analyses ([`steady`]: trim, torque curve, hump), the preset
 //! listing ([`presets`]), the simulation's output files ([`output`]) and the
 //! deterministic number formatting ([`format`](mod@format)) and whole-file writers

@@ -6,18 +6,68 @@
 //! `airfoil.files[0].path`, `maneuver.shaft_angle_deg.dip.down_s`.
 //! [`ConfigSource`] maps such a path to the byte span of its value (or key,
 //! or enclosing table header) and a byte offset back to the innermost path.
+//!
+//! A source may carry overrides ([`ConfigSource::with_overrides`]): values
+//! set on top of the file (a sweep's grid point, the Python package's
+//! `overrides=`), each shown as `key = value`. A key an override sets is
+//! given ([`ConfigSource::has`]) and is located at its override
+//! ([`ConfigSource::spot`]), never at the file's value it replaces.
 
 use std::ops::Range;
+use std::sync::Arc;
 
 use toml_edit::{ImDocument, Item, Table, Value};
 
-/// A configuration file's name, text and (when it parses) TOML document.
+/// A configuration file's name, text and (when it parses) TOML document,
+/// with the overrides set on top of it.
+#[derive(Clone)]
 pub struct ConfigSource {
     /// Name shown in messages (the path as given on the command line).
     pub name: String,
-    /// The file's text.
-    pub text: String,
+    /// The file's text and document, shared by every copy with overrides.
+    file: Arc<File>,
+    /// What the overrides set, in order (empty without overrides).
+    overrides: Arc<Overrides>,
+}
+
+/// The text of a configuration and its parsed document.
+struct File {
+    text: String,
     doc: Option<ImDocument<String>>,
+}
+
+/// The overrides of a source, as messages show them.
+#[derive(Default)]
+struct Overrides {
+    /// Who set them, naming the snippet (`--param/--values`, `overrides`).
+    by: String,
+    /// Each override's key path.
+    paths: Vec<String>,
+    /// One `key = value` line per override.
+    text: String,
+    /// The span of each override's value in `text`.
+    values: Vec<Range<usize>>,
+}
+
+/// Where a message points: a span of the file's text (zero length for
+/// "here"), or an override.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Spot {
+    /// Bytes of the file's text.
+    File(Range<usize>),
+    /// The override with this index.
+    Override(usize),
+}
+
+impl Spot {
+    /// The start of the file.
+    pub const START: Spot = Spot::File(0..0);
+}
+
+/// Whether `path` is `prefix` or lies below it (`prefix.key`, `prefix[i]`).
+pub fn within(path: &str, prefix: &str) -> bool {
+    path.strip_prefix(prefix)
+        .is_some_and(|rest| rest.is_empty() || rest.starts_with(['.', '[']))
 }
 
 /// One segment of a dotted key path.
@@ -162,38 +212,102 @@ impl ConfigSource {
     /// Wrap a file's text; the TOML document is parsed here (a syntax error
     /// is returned with its span).
     pub fn new(name: impl Into<String>, text: String) -> (ConfigSource, Option<SyntaxError>) {
-        let name = name.into();
-        match ImDocument::parse(text.clone()) {
-            Ok(doc) => (
-                ConfigSource {
-                    name,
-                    text,
-                    doc: Some(doc),
-                },
+        let (doc, err) = match ImDocument::parse(text.clone()) {
+            Ok(doc) => (Some(doc), None),
+            Err(e) => (
                 None,
-            ),
-            Err(e) => {
-                let err = SyntaxError {
+                Some(SyntaxError {
                     message: e.message().trim().to_string(),
                     span: e.span().unwrap_or(0..0),
-                };
-                (
-                    ConfigSource {
-                        name,
-                        text,
-                        doc: None,
-                    },
-                    Some(err),
-                )
-            }
+                }),
+            ),
+        };
+        let src = ConfigSource {
+            name: name.into(),
+            file: Arc::new(File { text, doc }),
+            overrides: Arc::default(),
+        };
+        (src, err)
+    }
+
+    /// The same file with `overrides` (key path and value, as TOML text)
+    /// set on top of it, in order; `by` names them in snippets (the flag or
+    /// keyword that gave them). The file's text is shared, not copied.
+    pub fn with_overrides<'a>(
+        &self,
+        by: &str,
+        overrides: impl IntoIterator<Item = (&'a str, String)>,
+    ) -> ConfigSource {
+        let mut shown = Overrides {
+            by: by.to_string(),
+            ..Overrides::default()
+        };
+        for (path, value) in overrides {
+            let start = shown.text.len() + path.len() + 3;
+            shown.text.push_str(&format!("{path} = {value}\n"));
+            shown.paths.push(path.to_string());
+            shown.values.push(start..start + value.len());
+        }
+        ConfigSource {
+            name: self.name.clone(),
+            file: Arc::clone(&self.file),
+            overrides: Arc::new(shown),
         }
     }
 
-    fn root(&self) -> Option<Node<'_>> {
-        self.doc.as_ref().map(|d| Node::Table(d.as_table()))
+    /// The file's text.
+    pub fn text(&self) -> &str {
+        &self.file.text
     }
 
+    /// The override that sets `path`, itself or a table or array above it
+    /// (the last one, if several do).
+    pub fn override_of(&self, path: &str) -> Option<usize> {
+        self.overrides.paths.iter().rposition(|o| within(path, o))
+    }
+
+    /// The first override that sets a key below `path`.
+    fn override_under(&self, path: &str) -> Option<usize> {
+        self.overrides
+            .paths
+            .iter()
+            .position(|o| o.len() > path.len() && within(o, path))
+    }
+
+    /// Where the value of `path` is given: its override, else its span in
+    /// the file (see [`ConfigSource::value_span`]).
+    pub fn spot(&self, path: &str) -> Option<Spot> {
+        match self.override_of(path) {
+            Some(i) => Some(Spot::Override(i)),
+            None => self.value_span(path).map(Spot::File),
+        }
+    }
+
+    /// Where the table `path` is given: its `[header]` in the file, else the
+    /// first override of a key in it.
+    pub fn table_spot(&self, path: &str) -> Option<Spot> {
+        match self.header_span(path) {
+            Some(s) => Some(Spot::File(s)),
+            None => self.override_under(path).map(Spot::Override),
+        }
+    }
+
+    /// Who set the overrides (`--param/--values`), their `key = value`
+    /// lines, and override `i`'s path and the span of its value there.
+    pub fn shown_override(&self, i: usize) -> Option<(&str, &str, &str, Range<usize>)> {
+        let o = &self.overrides;
+        Some((&o.by, &o.text, o.paths.get(i)?, o.values.get(i)?.clone()))
+    }
+
+    fn root(&self) -> Option<Node<'_>> {
+        self.file.doc.as_ref().map(|d| Node::Table(d.as_table()))
+    }
+
+    /// The file's node at `path`; none where an override replaces it.
     fn node(&self, path: &str) -> Option<(Option<Range<usize>>, Node<'_>)> {
+        if self.override_of(path).is_some() {
+            return None;
+        }
         let mut node = self.root()?;
         let mut key_span = None;
         for seg in segments(path) {
@@ -211,12 +325,16 @@ impl ConfigSource {
         Some((key_span, node))
     }
 
-    /// Whether the file itself sets `path`.
+    /// Whether the file or an override sets `path` (a table counts as set
+    /// when an override sets a key in it).
     pub fn has(&self, path: &str) -> bool {
-        self.node(path).is_some()
+        self.override_of(path).is_some()
+            || self.override_under(path).is_some()
+            || self.node(path).is_some()
     }
 
-    /// Span of the value at `path` (for a `[table]`, its header line).
+    /// Span of the value at `path` in the file (for a `[table]`, its header
+    /// line); none where an override replaces it.
     pub fn value_span(&self, path: &str) -> Option<Range<usize>> {
         let (key_span, node) = self.node(path)?;
         match node {
@@ -235,8 +353,9 @@ impl ConfigSource {
             Node::Item(Item::Table(t)) | Node::Table(t) => t.span()?,
             _ => return node.span(),
         };
-        let rest = self.text.get(span.start..)?;
-        let line_end = rest.find('\n').map_or(self.text.len(), |i| span.start + i);
+        let text = self.text();
+        let rest = text.get(span.start..)?;
+        let line_end = rest.find('\n').map_or(text.len(), |i| span.start + i);
         Some(span.start..line_end)
     }
 
@@ -283,8 +402,9 @@ impl ConfigSource {
 
     /// 1-based line and column of a byte offset.
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
-        let offset = offset.min(self.text.len());
-        let before = self.text.get(..offset).unwrap_or("");
+        let text = self.text();
+        let offset = offset.min(text.len());
+        let before = text.get(..offset).unwrap_or("");
         let line = before.matches('\n').count() + 1;
         let col = before
             .rsplit('\n')

@@ -17,11 +17,12 @@ use std::path::{Path, PathBuf};
 use autorotor_config::args::{Arg, RangeArg};
 use autorotor_config::error::AppError;
 use autorotor_config::format::json_pretty;
+use autorotor_config::overrides::Override;
 use autorotor_config::steady::analyses;
 use autorotor_config::steady::curve::{CURVE_COLUMNS, TRIM_COLUMNS};
 use autorotor_config::steady::trim::{SolvedInput, TrimFile};
 use autorotor_config::steady::SteadyInputs;
-use autorotor_config::{build, load_text, overrides, steady, Loaded, Purpose};
+use autorotor_config::{build, steady, Loaded, Parsed, Purpose};
 use autorotor_core::steady::equilibria::TrimInput;
 use autorotor_report::run::run_in_memory;
 use autorotor_report::sweep::grid::{Axis, Shard};
@@ -73,25 +74,25 @@ fn py_error(e: AppError) -> PyErr {
 }
 
 /// A Python value as a TOML value: bool, int, float, str, or a list of them.
-fn toml_value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<toml_edit::Value> {
+fn toml_value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
     if v.is_instance_of::<PyBool>() {
-        return Ok(toml_edit::Value::from(v.extract::<bool>()?));
+        return Ok(toml::Value::Boolean(v.extract::<bool>()?));
     }
     if v.is_instance_of::<PyInt>() {
-        return Ok(toml_edit::Value::from(v.extract::<i64>()?));
+        return Ok(toml::Value::Integer(v.extract::<i64>()?));
     }
     if v.is_instance_of::<PyFloat>() {
-        return Ok(toml_edit::Value::from(v.extract::<f64>()?));
+        return Ok(toml::Value::Float(v.extract::<f64>()?));
     }
     if v.is_instance_of::<PyString>() {
-        return Ok(toml_edit::Value::from(v.extract::<String>()?));
+        return Ok(toml::Value::String(v.extract::<String>()?));
     }
     if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {
-        let mut a = toml_edit::Array::new();
+        let mut a = Vec::new();
         for item in v.try_iter()? {
             a.push(toml_value(key, &item?)?);
         }
-        return Ok(toml_edit::Value::Array(a));
+        return Ok(toml::Value::Array(a));
     }
     Err(ConfigError::new_err(format!(
         "{key} (override): expected a bool, int, float, str or a list of them, found {}",
@@ -105,7 +106,7 @@ struct Source {
     name: String,
     text: String,
     base_dir: PathBuf,
-    overrides: Vec<(String, toml_edit::Value)>,
+    overrides: Vec<Override>,
 }
 
 impl Source {
@@ -119,7 +120,7 @@ impl Source {
         for item in overrides.iter() {
             let (key, value): (String, Bound<'_, PyAny>) = item.extract()?;
             let v = toml_value(&key, &value)?;
-            list.push((key, v));
+            list.push(Override::new(key, v));
         }
         Ok(Source {
             name,
@@ -129,29 +130,11 @@ impl Source {
         })
     }
 
-    /// The configuration text with the overrides written into it (relative
-    /// airfoil paths made absolute, as a sweep's points are).
-    fn text(&self) -> Result<String, AppError> {
-        if self.overrides.is_empty() {
-            return Ok(self.text.clone());
-        }
-        let mut doc = overrides::base_document(&self.text, &self.base_dir)
-            .map_err(|e| AppError::Usage(format!("{}: not a TOML document: {e}", self.name)))?;
-        for (key, value) in &self.overrides {
-            overrides::set_value(&mut doc, key, value.clone())
-                .map_err(|m| AppError::Usage(format!("{key} (override): {m}")))?;
-        }
-        Ok(doc.to_string())
-    }
-
-    /// Read, check and resolve for `purpose`.
+    /// Read, check and resolve for `purpose`, the overrides set on the
+    /// typed configuration.
     fn load(&self, purpose: Purpose) -> Result<Loaded, AppError> {
-        let name = if self.overrides.is_empty() {
-            self.name.clone()
-        } else {
-            format!("{} (with overrides)", self.name)
-        };
-        Ok(load_text(name, self.text()?, &self.base_dir, purpose)?)
+        let parsed = Parsed::new(self.name.clone(), self.text.clone(), &self.base_dir)?;
+        Ok(parsed.load_with(&self.overrides, Arg::Keyword("overrides"), purpose)?)
     }
 }
 

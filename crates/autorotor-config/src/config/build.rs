@@ -20,7 +20,7 @@ use miette::NamedSource;
 use super::raw::PerBlade;
 use super::resolved::{AirfoilCfg, AirfoilFileCfg, AtmosphereCfg, Resolved, RotorSpeedCfg};
 use crate::error::ConfigError;
-use crate::source::ConfigSource;
+use crate::source::{ConfigSource, Spot};
 
 /// Above this many steps a run is refused.
 pub const MAX_STEPS: f64 = 2e8;
@@ -142,7 +142,7 @@ fn with_drag_offset(
         return Ok(section);
     }
     section.with_drag_offset(drag_offset).map_err(|e| {
-        let span = src.value_span("airfoil.drag_offset").or(Some(0..0));
+        let span = src.spot("airfoil.drag_offset").or(Some(Spot::START));
         ConfigError::at(
             src,
             span,
@@ -189,7 +189,9 @@ pub fn build(res: &Resolved, src: &ConfigSource) -> Result<RunSetup, ConfigError
     let Some(duration_s) = mv.duration_s else {
         return Err(ConfigError::at(
             src,
-            src.header_span("maneuver").or(Some(0..0)),
+            src.header_span("maneuver")
+                .map(Spot::File)
+                .or(Some(Spot::START)),
             "maneuver.duration_s",
             "missing key: the simulated time must be given (`autorotor simulate` needs it)",
             "add `duration_s = …` here",
@@ -255,7 +257,7 @@ fn check_run_length(
         RotorSpeedCfg::Rpm(_) => "initial.rotor_speed_rpm",
         RotorSpeedCfg::RadS(_) => "initial.rotor_speed_rad_s",
     };
-    let first_span = |keys: &[&str]| keys.iter().find_map(|k| src.value_span(k)).or(Some(0..0));
+    let first_span = |keys: &[&str]| keys.iter().find_map(|k| src.spot(k)).or(Some(Spot::START));
     if est.settle_steps.is_nan() || est.settle_steps > MAX_STEPS {
         let key = "numerics.settle_revs";
         return Err(ConfigError::at(
@@ -305,9 +307,9 @@ fn shipped_section(
     let at = |what: String| {
         ConfigError::at(
             src,
-            src.value_span("airfoil.name")
-                .or_else(|| src.value_span("preset"))
-                .or(Some(0..0)),
+            src.spot("airfoil.name")
+                .or_else(|| src.spot("preset"))
+                .or(Some(Spot::START)),
             "airfoil.name",
             what,
             "this airfoil",
@@ -346,7 +348,7 @@ fn load_table(
         ));
     }
     AirfoilTable::new(names.join("+"), polars, mirror).map_err(|e| {
-        let span = src.value_span("airfoil.files").or(Some(0..0));
+        let span = src.spot("airfoil.files").or(Some(Spot::START));
         let mut err = ConfigError::at(
             src,
             span,
@@ -371,7 +373,7 @@ fn load_table(
 /// An airfoil file error: at the file's line when it has one, else at the
 /// config key that names the file.
 fn airfoil_error(e: &AirfoilError, key: &str, path: &Path, src: &ConfigSource) -> ConfigError {
-    let config_span = src.value_span(key).or(Some(0..0));
+    let config_span = src.spot(key).or(Some(Spot::START));
     let text = crate::files::read_text(path, crate::files::MAX_AIRFOIL_BYTES, "").ok();
     let help = match text.as_deref().and_then(|t| io::Format::detect(path, t)) {
         Some(format) => format.help().to_string(),

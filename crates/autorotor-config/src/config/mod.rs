@@ -12,10 +12,12 @@ pub mod resolve;
 pub mod resolved;
 pub mod schema;
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
+use crate::args::Arg;
 use crate::error::{AppError, ConfigError};
-use crate::source::{ConfigSource, SyntaxError};
+use crate::overrides::{self, Override, Refusal};
+use crate::source::{ConfigSource, Spot, SyntaxError};
 
 pub use resolved::Resolved;
 
@@ -70,14 +72,120 @@ pub fn load_text(
     base_dir: &Path,
     purpose: Purpose,
 ) -> Result<Loaded, ConfigError> {
-    let (src, syntax) = ConfigSource::new(name, text);
-    if let Some(e) = syntax {
-        return Err(syntax_error(&src, &e));
+    Parsed::new(name, text, base_dir)?.load(purpose)
+}
+
+/// A configuration text parsed once: its source (for messages) and its raw
+/// values. [`Parsed::load`] resolves it as it is; [`Parsed::load_with`]
+/// applies overrides to a copy of the raw values first (each point of a
+/// sweep), so the text is parsed once however often it is loaded.
+pub struct Parsed {
+    src: ConfigSource,
+    raw: raw::RawConfig,
+    base_dir: PathBuf,
+}
+
+/// Why a configuration with overrides cannot be loaded.
+#[derive(Debug)]
+pub enum OverrideError {
+    /// An override's key cannot be set (unknown, or inside a value that is
+    /// not a table); the message says why.
+    Key { key: String, message: String },
+    /// The configuration with the overrides is invalid (a value of the
+    /// wrong type included), located in the file or at the override.
+    Config(ConfigError),
+}
+
+impl From<ConfigError> for OverrideError {
+    fn from(e: ConfigError) -> OverrideError {
+        OverrideError::Config(e)
     }
-    refuse_positional_tables(&src)?;
-    let raw: raw::RawConfig = toml::from_str(&src.text).map_err(|e| toml_error(&src, &e))?;
-    let resolved = resolve::resolve(&src, &raw, base_dir, purpose)?;
-    Ok(Loaded { src, resolved })
+}
+
+impl From<OverrideError> for AppError {
+    /// A key that cannot be set is a usage error, "`key` (override): why".
+    fn from(e: OverrideError) -> AppError {
+        match e {
+            OverrideError::Key { key, message } => {
+                AppError::Usage(format!("{key} (override): {message}"))
+            }
+            OverrideError::Config(e) => e.into(),
+        }
+    }
+}
+
+impl Parsed {
+    /// Parse a configuration text named `name` (for messages): TOML syntax,
+    /// types and unknown keys; relative airfoil paths are later taken from
+    /// `base_dir`.
+    pub fn new(
+        name: impl Into<String>,
+        text: String,
+        base_dir: &Path,
+    ) -> Result<Parsed, ConfigError> {
+        let (src, syntax) = ConfigSource::new(name, text);
+        if let Some(e) = syntax {
+            return Err(syntax_error(&src, &e));
+        }
+        refuse_positional_tables(&src)?;
+        let raw = toml::from_str(src.text()).map_err(|e| toml_error(&src, &e))?;
+        Ok(Parsed {
+            src,
+            raw,
+            base_dir: base_dir.to_path_buf(),
+        })
+    }
+
+    /// The configuration's text.
+    pub fn text(&self) -> &str {
+        self.src.text()
+    }
+
+    /// Resolve the configuration for `purpose`.
+    pub fn load(&self, purpose: Purpose) -> Result<Loaded, ConfigError> {
+        let resolved = resolve::resolve(&self.src, &self.raw, &self.base_dir, purpose)?;
+        Ok(Loaded {
+            src: self.src.clone(),
+            resolved,
+        })
+    }
+
+    /// Resolve the configuration for `purpose` with `overrides` set on top
+    /// of it, in order (a later one wins), each applied to the typed raw
+    /// values ([`crate::overrides`]); messages about an override's key point
+    /// at the override, named after `by` (the flag or keyword that gave them).
+    pub fn load_with(
+        &self,
+        overrides: &[Override],
+        by: Arg,
+        purpose: Purpose,
+    ) -> Result<Loaded, OverrideError> {
+        if overrides.is_empty() {
+            return Ok(self.load(purpose)?);
+        }
+        let shown: Vec<String> = overrides.iter().map(Override::value_text).collect();
+        let src = self.src.with_overrides(
+            by.name(),
+            overrides.iter().map(|o| o.key.as_str()).zip(shown),
+        );
+        let mut raw = self.raw.clone();
+        for (i, o) in overrides.iter().enumerate() {
+            overrides::apply(&mut raw, o).map_err(|refusal| match refusal {
+                Refusal::Key(message) => OverrideError::Key {
+                    key: o.key.clone(),
+                    message,
+                },
+                Refusal::Type(message) => OverrideError::Config(serde_error(
+                    &src,
+                    Some(Spot::Override(i)),
+                    &o.key,
+                    &message,
+                )),
+            })?;
+        }
+        let resolved = resolve::resolve(&src, &raw, &self.base_dir, purpose)?;
+        Ok(Loaded { src, resolved })
+    }
 }
 
 /// A TOML syntax error of a configuration text, as a located [`ConfigError`]
@@ -90,7 +198,7 @@ pub fn syntax_error_of(name: &str, text: &str) -> Option<ConfigError> {
 /// The key a syntax error is probably about: the text before `=` on the
 /// error's line, under the last `[table]` header above it.
 fn key_near(src: &ConfigSource, offset: usize) -> Option<String> {
-    let text = &src.text;
+    let text = src.text();
     let offset = offset.min(text.len());
     let line_start = text.get(..offset)?.rfind('\n').map_or(0, |i| i + 1);
     let line_end = text
@@ -123,7 +231,7 @@ fn syntax_error(src: &ConfigSource, e: &SyntaxError) -> ConfigError {
     let message = e.message.replace('\n', "; ");
     let mut err = ConfigError::at(
         src,
-        Some(e.span.clone()),
+        Some(Spot::File(e.span.clone())),
         &key,
         format!("TOML syntax error: {message}"),
         "here",
@@ -146,12 +254,12 @@ fn syntax_error(src: &ConfigSource, e: &SyntaxError) -> ConfigError {
 /// take lists (per-blade values, schedule knots, airfoil files).
 fn refuse_positional_tables(src: &ConfigSource) -> Result<(), ConfigError> {
     for (path, span) in src.arrays() {
-        let Some(table) = expected_table(&path) else {
+        let Some(table) = schema::expected_table(&path) else {
             continue;
         };
         return Err(ConfigError::at(
             src,
-            span,
+            span.map(Spot::File),
             &path,
             format!("wrong type: expected {table}, found an array"),
             "an array",
@@ -162,26 +270,6 @@ fn refuse_positional_tables(src: &ConfigSource) -> Result<(), ConfigError> {
         )));
     }
     Ok(())
-}
-
-/// What an array at `path` should have been, where that is a table.
-fn expected_table(path: &str) -> Option<String> {
-    let parts: Vec<&str> = path.split('.').collect();
-    match parts.as_slice() {
-        [section] if *section != "preset" && !section.contains('[') => Some(format!(
-            "a table (a `[{section}]` section or `{section} = {{ key = value, … }}`)"
-        )),
-        ["maneuver", input] if schema::info(path).is_some() && !input.contains('[') => Some(
-            "a number or a schedule table ({ t_s = […], values = […] } or { dip = { … } })".into(),
-        ),
-        ["maneuver", _, "dip"] => {
-            Some("a table { base, depth, start_s, down_s, hold_s, up_s }".into())
-        }
-        ["airfoil", files] if files.starts_with("files[") => {
-            Some("a table { path = \"…\", re = … }".into())
-        }
-        _ => None,
-    }
 }
 
 /// "invalid type: string \"a\", expected f64" → "wrong type: expected a
@@ -216,7 +304,13 @@ fn toml_error(src: &ConfigSource, e: &toml::de::Error) -> ConfigError {
         .as_ref()
         .and_then(|s| src.path_at(s.start))
         .unwrap_or_default();
-    let names = backticked(&message);
+    serde_error(src, span.map(Spot::File), &path, &message)
+}
+
+/// serde's `message` about the value of `path` (at `spot`): a wrong type,
+/// an unknown key or an unknown choice, in words.
+fn serde_error(src: &ConfigSource, spot: Option<Spot>, path: &str, message: &str) -> ConfigError {
+    let names = backticked(message);
     if message.starts_with("unknown field") {
         let unknown = names.first().copied().unwrap_or("");
         let candidates: Vec<&str> = names.iter().skip(1).copied().collect();
@@ -225,8 +319,8 @@ fn toml_error(src: &ConfigSource, e: &toml::de::Error) -> ConfigError {
             .map_or(String::new(), |(t, _)| t.to_string());
         let mut err = ConfigError::at(
             src,
-            span,
-            &path,
+            spot,
+            path,
             "unknown key".to_string(),
             "not a key of this table",
         );
@@ -253,22 +347,22 @@ fn toml_error(src: &ConfigSource, e: &toml::de::Error) -> ConfigError {
         let quoted: Vec<String> = valid.iter().map(|v| format!("\"{v}\"")).collect();
         let mut err = ConfigError::at(
             src,
-            span,
-            &path,
+            spot,
+            path,
             format!(
                 "unknown value \"{given}\": must be one of {}",
                 quoted.join(", ")
             ),
             "unknown value",
         )
-        .with_help(schema::describe(&path));
+        .with_help(schema::describe(path));
         if let Some(s) = schema::closest(given, valid.iter().copied()) {
             err = err.add_help(format!("did you mean \"{s}\"?"));
         }
         return err;
     }
-    let what = type_message(&message);
-    ConfigError::at(src, span, &path, what, "wrong type").with_help(schema::describe(&path))
+    let what = type_message(message);
+    ConfigError::at(src, spot, path, what, "wrong type").with_help(schema::describe(path))
 }
 
 #[cfg(test)]

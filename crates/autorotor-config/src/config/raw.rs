@@ -20,7 +20,7 @@ use serde::de::{self, DeserializeSeed, EnumAccess, MapAccess, SeqAccess, Variant
 use serde::{Deserialize, Deserializer};
 
 /// The whole file.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawConfig {
     pub preset: Option<String>,
@@ -45,14 +45,14 @@ pub struct RawConfig {
 }
 
 /// `[aircraft]`: what the rotor carries (for `trim --load-factor`).
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawAircraft {
     pub mass_kg: Option<f64>,
 }
 
 /// `[rotor]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawRotor {
     pub blades: Option<i64>,
@@ -88,7 +88,7 @@ pub struct RawRotor {
 
 /// `[airfoil]`: one struct for the four kinds; keys that do not belong to
 /// the chosen kind are rejected in [`super::resolve`].
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawAirfoil {
     pub kind: Option<AirfoilKind>,
@@ -118,7 +118,7 @@ pub enum AirfoilKind {
 }
 
 /// One polar file of `airfoil.files`.
-#[derive(Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawAirfoilFile {
     pub path: Option<String>,
@@ -126,7 +126,7 @@ pub struct RawAirfoilFile {
 }
 
 /// `[atmosphere]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawAtmosphere {
     pub altitude_m: Option<f64>,
@@ -135,7 +135,7 @@ pub struct RawAtmosphere {
 }
 
 /// `[model]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawModel {
     #[serde(default, deserialize_with = "by_name")]
@@ -152,7 +152,7 @@ pub struct RawModel {
 }
 
 /// `[numerics]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawNumerics {
     pub step_deg: Option<f64>,
@@ -165,7 +165,7 @@ pub struct RawNumerics {
 }
 
 /// `[initial]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawInitial {
     pub rotor_speed_rpm: Option<f64>,
@@ -211,7 +211,7 @@ impl<'de> Deserialize<'de> for PerBlade {
 
 /// `[equilibria]`: the rotor-speed range and release speed of the steady
 /// analyses (`trim`, `torque-curve`, `hump`, `sweep`).
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawEquilibria {
     pub min_rotor_speed_rpm: Option<f64>,
@@ -221,7 +221,7 @@ pub struct RawEquilibria {
 }
 
 /// `[maneuver]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawManeuver {
     pub duration_s: Option<f64>,

@@ -1,19 +1,19 @@
 //! The inputs of every analysis: the example configurations (embedded, so
 //! the report can say exactly which file ran) and the Table 3 template, each
-//! edited key by key (`toml_edit`, through [`crate::sweep::overrides`]) and
-//! built by the same configuration pipeline as `simulate` and the steady
-//! commands.
+//! edited key by key (overrides of the typed configuration,
+//! [`autorotor_config::overrides`]) and built by the same configuration
+//! pipeline as `simulate` and the steady commands.
 
 use std::path::Path;
 
+use autorotor_config::overrides::Override;
 use autorotor_core::steady::map::MapOptions;
-use toml_edit::{DocumentMut, Value};
 
+use crate::args::Arg;
 use crate::config::build::{build, RunSetup};
-use crate::config::{self, Loaded, Purpose};
+use crate::config::{Loaded, Parsed, Purpose};
 use crate::error::AppError;
 use crate::steady::{self, SteadySetup};
-use crate::sweep::overrides::set_value;
 
 /// A configuration file of `examples/`, compiled in.
 #[derive(Clone, Copy, Debug)]
@@ -44,7 +44,8 @@ pub const FIG14: Example = Example {
 pub struct Input {
     /// The file (or template) it started from.
     pub source: String,
-    doc: DocumentMut,
+    text: &'static str,
+    overrides: Vec<Override>,
     /// `key = value` of each edit, in order.
     pub edits: Vec<String>,
 }
@@ -55,13 +56,13 @@ impl Input {
         Input::parse(e.path, e.text)
     }
 
-    /// A configuration text named `source` (compiled-in text: it parses).
-    pub fn parse(source: &str, text: &str) -> Input {
+    /// A configuration text named `source` (compiled-in text: it is read
+    /// when the input is loaded).
+    pub fn parse(source: &str, text: &'static str) -> Input {
         Input {
             source: source.to_string(),
-            doc: text
-                .parse()
-                .unwrap_or_else(|e| panic!("{source} is not valid TOML: {e}")),
+            text,
+            overrides: Vec::new(),
             edits: Vec::new(),
         }
     }
@@ -69,10 +70,8 @@ impl Input {
     /// The same configuration with `key` (dotted) set to the TOML value
     /// `value` (a number, a string in quotes, an inline table …).
     pub fn with(mut self, key: &str, value: &str) -> Input {
-        let v: Value = value
-            .parse()
-            .unwrap_or_else(|e| panic!("`{value}` is not a TOML value: {e}"));
-        set_value(&mut self.doc, key, v).unwrap_or_else(|e| panic!("{e}"));
+        let o = Override::parse(key, value).unwrap_or_else(|e| panic!("{key}: {e}"));
+        self.overrides.push(o);
         self.edits.push(format!("{key} = {value}"));
         self
     }
@@ -86,18 +85,10 @@ impl Input {
         }
     }
 
-    /// The configuration text, edits applied.
-    pub fn text(&self) -> String {
-        self.doc.to_string()
-    }
-
-    fn load(&self, purpose: Purpose) -> Result<Loaded, AppError> {
-        Ok(config::load_text(
-            self.describe(),
-            self.text(),
-            Path::new("."),
-            purpose,
-        )?)
+    /// The configuration, edits applied, resolved for `purpose`.
+    pub fn load(&self, purpose: Purpose) -> Result<Loaded, AppError> {
+        let parsed = Parsed::new(self.describe(), self.text.to_string(), Path::new("."))?;
+        Ok(parsed.load_with(&self.overrides, Arg::Keyword("edits"), purpose)?)
     }
 
     /// The core types of a simulation, and the resolved configuration.
@@ -130,6 +121,7 @@ pub fn toml_num(v: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::config::resolved::AirfoilCfg;
 
     #[test]
     fn examples_build_and_edits_apply() {
@@ -144,7 +136,11 @@ mod tests {
         let (setup, _) = input.run_setup().unwrap();
         assert_eq!(setup.init.rotor_speed_rad_s, 33.5);
         let shipped = Input::example(&FIG13).with("airfoil.kind", "\"shipped\"");
-        assert!(shipped.text().contains("kind = \"shipped\""));
+        let loaded = shipped.load(Purpose::Steady).unwrap();
+        assert!(matches!(
+            loaded.resolved.airfoil,
+            AirfoilCfg::Shipped { .. }
+        ));
         shipped.steady_setup().unwrap();
     }
 }

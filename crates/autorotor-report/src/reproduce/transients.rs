@@ -464,6 +464,10 @@ mod tests {
         assert!((setup.init.rotor_speed_rad_s - settled.omega_rad_s).abs() < 1e-9);
         let alpha = |t: f64| setup.maneuver.shaft_angle_rad.sample(t).value.to_degrees();
         assert!((alpha(1.5) - 0.0).abs() < 1e-9 && (alpha(2.5) + 4.0).abs() < 1e-9);
-        assert!(input.text().contains("kind = \"shipped\""));
+        let loaded = input.load(crate::config::Purpose::Simulate).unwrap();
+        assert!(matches!(
+            loaded.resolved.airfoil,
+            crate::config::resolved::AirfoilCfg::Shipped { .. }
+        ));
     }
 }

@@ -29,13 +29,6 @@ pub struct Axis {
     pub values: Vec<f64>,
 }
 
-impl Axis {
-    /// Whether the key takes an integer (its values are written as integers).
-    pub fn integer(&self) -> bool {
-        schema::value_kind(&self.key) == Some(ValueKind::Integer)
-    }
-}
-
 /// Split `KEY=REST` and check that KEY is a numeric configuration key.
 fn key_and_rest(s: &str) -> Result<(&str, &str), String> {
     let (key, rest) = s
@@ -280,7 +273,7 @@ mod tests {
         assert_eq!(a.values, vec![0.001, 0.002, 0.003]);
         let a = parse_range_axis("rotor.blades=2:5:2").unwrap();
         assert_eq!(a.values, vec![2.0, 4.0]);
-        assert!(a.integer());
+        assert_eq!(schema::value_kind(&a.key), Some(ValueKind::Integer));
         assert_eq!(decimals("2e3"), 0);
         assert_eq!(decimals("1.25"), 2);
     }

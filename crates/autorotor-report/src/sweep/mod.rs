@@ -1,11 +1,11 @@
 //! `autorotor sweep`: a steady analysis at every point of a grid of
 //! configuration values, in parallel, optionally sharded.
 //!
-//! Each grid value is written into the configuration document
-//! ([`overrides`]) and the document is resolved and checked as a file of its
-//! own, so a bad value is reported like a bad key in a file, naming the key
-//! and the grid point. All points of the run (the shard's, with `--shard`)
-//! are checked before any is computed.
+//! The configuration is parsed once ([`Parsed`]); each grid point sets its
+//! values on the typed raw configuration ([`autorotor_config::overrides`])
+//! and resolves it, so a bad value is reported like a bad key in a file,
+//! naming the key, the value and the grid point. All points of the run (the
+//! shard's, with `--shard`) are checked before any is computed.
 //! Points then run on a rayon pool of `--jobs` threads; every point is
 //! computed alone (no state shared between points), and the rows are
 //! collected in grid order, so the files do not depend on the number of
@@ -18,19 +18,19 @@
 
 pub mod grid;
 pub mod merge;
-pub use autorotor_config::overrides;
 pub mod part;
 pub mod rows;
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
+use autorotor_config::overrides::Override;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
-use toml_edit::DocumentMut;
+use toml_edit::{DocumentMut, Item, Value};
 
 use crate::args::Arg;
-use crate::config::{self, schema, Loaded, Purpose};
+use crate::config::{self, schema, Loaded, OverrideError, Parsed, Purpose};
 use crate::error::AppError;
 use crate::files;
 
@@ -139,32 +139,28 @@ struct Context<'a> {
     grid: &'a Grid,
     /// The name of the axes in messages.
     axes_arg: Arg,
-    doc: &'a DocumentMut,
-    /// The configuration's name in messages.
-    name: String,
-    base_dir: &'a Path,
+    /// The base configuration, parsed once.
+    base: &'a Parsed,
 }
 
 impl Context<'_> {
     /// The configuration of grid point `index`, resolved and checked.
     fn point(&self, index: usize) -> Result<Loaded, AppError> {
-        let mut doc = self.doc.clone();
-        for (axis, v) in self.grid.axes.iter().zip(self.grid.point(index)) {
-            overrides::set_number(&mut doc, &axis.key, v, axis.integer()).map_err(|m| {
-                AppError::Usage(format!("{} {}: {m}", self.axes_arg.name(), axis.key))
-            })?;
-        }
-        let label = self.grid.label(index);
-        config::load_text(
-            format!("{} [{label}]", self.name),
-            doc.to_string(),
-            self.base_dir,
-            Purpose::Steady,
-        )
-        .map_err(|mut e| {
-            e.message = format!("{label}: {}", e.message);
-            e.into()
-        })
+        let overrides: Vec<Override> = (self.grid.axes.iter())
+            .zip(self.grid.point(index))
+            .map(|(axis, v)| Override::number(&axis.key, v))
+            .collect();
+        self.base
+            .load_with(&overrides, self.axes_arg, Purpose::Steady)
+            .map_err(|e| match e {
+                OverrideError::Key { key, message } => {
+                    AppError::Usage(format!("{} {key}: {message}", self.axes_arg.name()))
+                }
+                OverrideError::Config(mut e) => {
+                    e.message = format!("{}: {}", self.grid.label(index), e.message);
+                    e.into()
+                }
+            })
     }
 }
 
@@ -186,18 +182,66 @@ fn progress_bar(len: usize, quiet: bool) -> ProgressBar {
     bar
 }
 
-/// The base configuration of a sweep: its document and the text written as
-/// `sweep.config.toml` (and hashed).
-pub fn base(name: &str, text: &str, base_dir: &Path) -> Result<(DocumentMut, String), AppError> {
-    let doc =
-        overrides::base_document(text, base_dir).map_err(|_| {
-            match config::syntax_error_of(name, text) {
+/// The base configuration of a sweep, parsed, and the text written as
+/// `sweep.config.toml` (and hashed): the configuration as given, with every
+/// relative `airfoil.files` path made absolute (from `base_dir`), so that the
+/// copy works from any directory.
+pub fn base(name: &str, text: &str, base_dir: &Path) -> Result<(Parsed, String), AppError> {
+    let mut doc: DocumentMut =
+        text.parse()
+            .map_err(|_| match config::syntax_error_of(name, text) {
                 Some(e) => AppError::from(e),
                 None => AppError::Usage(format!("{name}: not a valid TOML document")),
-            }
-        })?;
+            })?;
+    absolute_airfoil_paths(&mut doc, base_dir);
     let normalized = doc.to_string();
-    Ok((doc, normalized))
+    let parsed = Parsed::new(name, normalized.clone(), base_dir)?;
+    Ok((parsed, normalized))
+}
+
+/// `path`, a relative path string, made absolute from `base_dir` (its
+/// comments and layout kept).
+fn absolute_path(path: &mut Value, base_dir: &Path) {
+    let Some(p) = path.as_str() else {
+        return;
+    };
+    let p = Path::new(p);
+    if p.is_absolute() {
+        return;
+    }
+    let joined = base_dir.join(p);
+    let abs = std::path::absolute(&joined).unwrap_or(joined);
+    let decor = path.decor().clone();
+    *path = Value::from(abs.to_string_lossy().as_ref());
+    *path.decor_mut() = decor;
+}
+
+/// Every `airfoil.files` path of `doc` made absolute from `base_dir`.
+fn absolute_airfoil_paths(doc: &mut DocumentMut, base_dir: &Path) {
+    let Some(files) = doc
+        .get_mut("airfoil")
+        .and_then(|a| a.as_table_like_mut())
+        .and_then(|a| a.get_mut("files"))
+    else {
+        return;
+    };
+    match files {
+        Item::Value(Value::Array(items)) => {
+            for item in items.iter_mut() {
+                if let Some(path) = item.as_inline_table_mut().and_then(|t| t.get_mut("path")) {
+                    absolute_path(path, base_dir);
+                }
+            }
+        }
+        Item::ArrayOfTables(tables) => {
+            for t in tables.iter_mut() {
+                if let Some(path) = t.get_mut("path").and_then(Item::as_value_mut) {
+                    absolute_path(path, base_dir);
+                }
+            }
+        }
+        _ => {}
+    }
 }
 
 /// The texts of `sweep.csv` and `sweep.json` of a whole sweep.
@@ -327,14 +371,12 @@ pub fn compute(
             )));
         }
     }
-    let (doc, config_text) = base(&source.name, source.text, source.base_dir)?;
+    let (parsed, config_text) = base(&source.name, source.text, source.base_dir)?;
     let ctx = Context {
         analysis,
         grid: &grid,
         axes_arg: names.axes,
-        doc: &doc,
-        name: source.name.clone(),
-        base_dir: source.base_dir,
+        base: &parsed,
     };
     let indices: Vec<usize> = (0..grid.len())
         .filter(|&i| shard.map_or(true, |s| s.contains(i)))
@@ -433,6 +475,16 @@ pub fn run(args: &SweepArgs) -> Result<(), AppError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn relative_airfoil_paths_become_absolute() {
+        let text = "[airfoil]\nkind = \"table\"\nfiles = [{ path = \"a.csv\", re = 1e6 }]\n";
+        let (_, copy) = base("t.toml", text, Path::new("/data/cfg")).unwrap();
+        assert!(copy.contains("\"/data/cfg/a.csv\""), "{copy}");
+        let text = "[[airfoil.files]]\npath = \"/abs/b.csv\"\n";
+        let (_, copy) = base("t.toml", text, Path::new("/data")).unwrap();
+        assert!(copy.contains("\"/abs/b.csv\""), "{copy}");
+    }
 
     #[test]
     fn worker_threads_never_exceed_the_points() {

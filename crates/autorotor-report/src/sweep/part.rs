@@ -35,7 +35,7 @@ pub struct Part {
     pub autorotor_version: String,
     pub analysis: String,
     pub config_hash: String,
-    /// The configuration the grid values were written into (`sweep.config.toml`).
+    /// The configuration the grid values were set in (`sweep.config.toml`).
     pub config: String,
     pub points: usize,
     pub axes: Vec<Axis>,

@@ -308,7 +308,7 @@ struct GridJson<'a> {
 struct SweepJson<'a> {
     autorotor_version: &'static str,
     analysis: &'static str,
-    /// The configuration the grid values were written into.
+    /// The configuration the grid values were set in.
     config: &'a str,
     config_hash: &'a str,
     grid: GridJson<'a>,

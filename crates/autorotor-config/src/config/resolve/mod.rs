@@ -19,7 +19,6 @@ mod initial;
 mod maneuver;
 mod rotor;
 
-use std::ops::Range;
 use std::path::Path;
 
 use autorotor_core::airfoil::ParametricAirfoil;
@@ -32,7 +31,7 @@ use super::schema::{self, describe};
 use super::Purpose;
 use crate::error::ConfigError;
 use crate::format::user_units;
-use crate::source::ConfigSource;
+use crate::source::{ConfigSource, Spot};
 
 /// Highest tip speed |Ω|·R accepted at the start and tolerated during a run, m/s.
 pub const TIP_SPEED_LIMIT_M_S: f64 = 1500.0;
@@ -201,31 +200,31 @@ impl Resolver<'_> {
 impl Resolver<'_> {
     // ---- locating and reporting ----------------------------------------
 
-    /// Where to point for `path`: its value; else the first `related` key the
-    /// file sets; else the `preset` line; else the enclosing table header;
-    /// else the start of the file.
-    fn locate(&self, path: &str, related: &[&str]) -> Option<Range<usize>> {
-        if let Some(s) = self.src.value_span(path) {
+    /// Where to point for `path`: its value (or its override); else the
+    /// first `related` key the file or an override sets; else the `preset`
+    /// line; else the enclosing table header; else the start of the file.
+    fn locate(&self, path: &str, related: &[&str]) -> Option<Spot> {
+        if let Some(s) = self.src.spot(path) {
             return Some(s);
         }
         for p in related {
-            if let Some(s) = self.src.value_span(p) {
+            if let Some(s) = self.src.spot(p) {
                 return Some(s);
             }
         }
         if self.preset.is_some() {
-            if let Some(s) = self.src.value_span("preset") {
+            if let Some(s) = self.src.spot("preset") {
                 return Some(s);
             }
         }
         let mut parent = path;
         while let Some((head, _)) = parent.rsplit_once('.') {
             if let Some(s) = self.src.header_span(head) {
-                return Some(s);
+                return Some(Spot::File(s));
             }
             parent = head;
         }
-        Some(0..0)
+        Some(Spot::START)
     }
 
     /// Where the value of `path` came from, for messages.
@@ -243,13 +242,13 @@ impl Resolver<'_> {
     /// sets it, else the first of `related` that it sets (so `cd0 = 0` is
     /// blamed on cd0, not on the preset's cd1_per_rad).
     fn invalid(&self, path: &str, related: &[&str], what: String, label: String) -> ConfigError {
-        let named = if self.src.value_span(path).is_some() {
+        let named = if self.src.spot(path).is_some() {
             path
         } else {
             related
                 .iter()
                 .copied()
-                .find(|p| self.src.value_span(p).is_some())
+                .find(|p| self.src.spot(p).is_some())
                 .unwrap_or(path)
         };
         let mut err = ConfigError::at(self.src, self.locate(path, related), named, what, label)
@@ -292,25 +291,26 @@ impl Resolver<'_> {
     /// A required key is absent.
     fn missing(&self, path: &str, why: &str) -> ConfigError {
         let (table, key) = path.rsplit_once('.').unwrap_or(("", path));
-        let span = self.locate_table(table);
-        let label = if self.src.header_span(table).is_some() {
-            format!("add `{key} = …` to this table")
-        } else if table.is_empty() {
-            format!("add `{key} = …`")
-        } else {
-            format!("add a [{table}] table with `{key} = …`")
+        let spot = self.locate_table(table);
+        let label = match self.src.table_spot(table) {
+            Some(Spot::File(_)) => format!("add `{key} = …` to this table"),
+            Some(Spot::Override(_)) => format!("add `{path} = …`"),
+            None if table.is_empty() => format!("add `{key} = …`"),
+            None => format!("add a [{table}] table with `{key} = …`"),
         };
-        ConfigError::at(self.src, span, path, format!("missing key: {why}"), label)
+        ConfigError::at(self.src, spot, path, format!("missing key: {why}"), label)
             .with_help(describe(path))
     }
 
-    fn locate_table(&self, table: &str) -> Option<Range<usize>> {
+    /// The table `table` (its header, or the override that sets a key in
+    /// it), else the nearest table above it, else the start of the file.
+    fn locate_table(&self, table: &str) -> Option<Spot> {
         let mut t = table;
         loop {
             if t.is_empty() {
-                return Some(0..0);
+                return Some(Spot::START);
             }
-            if let Some(s) = self.src.header_span(t) {
+            if let Some(s) = self.src.table_spot(t) {
                 return Some(s);
             }
             t = t.rsplit_once('.').map_or("", |(h, _)| h);
