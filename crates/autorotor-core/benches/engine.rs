@@ -11,6 +11,7 @@ use autorotor_core::numerics::integrate::{OdeSystem, Rk4};
 use autorotor_core::rotor_system::{Maneuver, ModelOptions, RotorModel, RotorSystem, StateLayout};
 use autorotor_core::schedule::{Dip, Schedule};
 use autorotor_core::simulate::{simulate, InitialConditions, NullRecorder, SimulationSpec};
+use autorotor_core::steady::SpeedRange;
 use divan::black_box;
 
 fn main() {
@@ -157,9 +158,7 @@ fn autorotation_trim_30ft(bencher: divan::Bencher) {
         autorotation_trim(
             &m,
             &man,
-            rpm_to_rad_s(300.0),
-            rpm_to_rad_s(450.0),
-            10,
+            SpeedRange::from_rpm(300.0, 450.0, 10).unwrap(),
             EquilibriumOptions::default(),
         )
         .unwrap()
@@ -188,7 +187,7 @@ fn table3_map_3x40(bencher: divan::Bencher) {
         Atmosphere::sea_level(),
         ModelOptions::default(),
     );
-    let options = MapOptions::new(rpm_to_rad_s(150.0), rpm_to_rad_s(3000.0));
+    let options = MapOptions::new(SpeedRange::from_rpm(150.0, 3000.0, 16).unwrap());
     let angles: Vec<f64> = (0..40)
         .map(|k| deg_to_rad(24.0 - 24.0 * k as f64 / 39.0))
         .collect();

@@ -15,6 +15,7 @@ use autorotor_core::rotor_system::*;
 use autorotor_core::simulate::*;
 use autorotor_core::steady::equilibria::*;
 use autorotor_core::steady::trim::{TrimOptions, Trimmer};
+use autorotor_core::steady::SpeedRange;
 use std::f64::consts::PI;
 
 const V_30FT: f64 = 36.48;
@@ -73,9 +74,7 @@ fn autorotation_trim_matches_closed_form_oracle() {
     let eq = autorotation_trim(
         &model,
         &man,
-        0.8 * OMEGA,
-        1.25 * OMEGA,
-        6,
+        SpeedRange::new(0.8 * OMEGA, 1.25 * OMEGA, 6).unwrap(),
         EquilibriumOptions::default(),
     )
     .unwrap();
@@ -109,9 +108,7 @@ fn trim_residuals_glauert_and_torque() {
         let eq = autorotation_trim(
             &model,
             &man,
-            rpm_to_rad_s(340.0),
-            rpm_to_rad_s(420.0),
-            5,
+            SpeedRange::from_rpm(340.0, 420.0, 5).unwrap(),
             EquilibriumOptions::default(),
         )
         .unwrap();
@@ -156,9 +153,7 @@ fn trim_agrees_with_long_free_simulation() {
         let eq = autorotation_trim(
             &model,
             &man,
-            rpm_to_rad_s(330.0),
-            rpm_to_rad_s(480.0),
-            6,
+            SpeedRange::from_rpm(330.0, 480.0, 6).unwrap(),
             EquilibriumOptions::default(),
         )
         .unwrap();

@@ -6,33 +6,22 @@
 //! input and listing the scanned lifts.
 
 use crate::support::*;
-use autorotor_core::model::units::{deg_to_rad, rpm_to_rad_s};
+use autorotor_core::model::units::deg_to_rad;
 use autorotor_core::rotor_system::*;
 use autorotor_core::steady::equilibria::*;
 use autorotor_core::steady::lift::*;
+use autorotor_core::steady::SpeedRange;
 
-fn search() -> AutorotationSearch {
-    AutorotationSearch {
-        omega_lo_rad_s: rpm_to_rad_s(300.0),
-        omega_hi_rad_s: rpm_to_rad_s(560.0),
-        scan_points: 5,
-    }
+fn search() -> SpeedRange {
+    SpeedRange::from_rpm(300.0, 560.0, 5).unwrap()
 }
 
 fn lift_at(model: &RotorModel, man: &Maneuver) -> f64 {
-    let s = search();
-    autorotation_trim(
-        model,
-        man,
-        s.omega_lo_rad_s,
-        s.omega_hi_rad_s,
-        s.scan_points,
-        EquilibriumOptions::default(),
-    )
-    .unwrap()
-    .trim
-    .averages
-    .lift_n
+    autorotation_trim(model, man, search(), EquilibriumOptions::default())
+        .unwrap()
+        .trim
+        .averages
+        .lift_n
 }
 
 /// Shaft angle: the 30 ft prototype at 36.48 m/s, θ0 = 6°; the lift of

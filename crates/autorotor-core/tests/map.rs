@@ -13,6 +13,7 @@ use autorotor_core::steady::equilibria::{
 use autorotor_core::steady::map::{
     minimum_shaft_angle_map, shaft_angle_map, Criterion, MapOptions,
 };
+use autorotor_core::steady::SpeedRange;
 
 /// The paper's tunnel speed for the 3 ft model, 60 ft/s.
 const TUNNEL_SPEED_M_S: f64 = 60.0 * 0.3048;
@@ -39,7 +40,7 @@ fn model_3ft_with(cd_min: Option<f64>, options: ModelOptions) -> RotorModel {
 }
 
 fn map_options() -> MapOptions {
-    MapOptions::new(rpm_to_rad_s(150.0), rpm_to_rad_s(3000.0))
+    MapOptions::new(SpeedRange::from_rpm(150.0, 3000.0, 16).unwrap())
 }
 
 /// The map's equilibria against an independent torque curve of cold,

@@ -187,7 +187,8 @@ fn pca2_tr475_harness_takes_any_model_and_section() {
     let theta0 = 2f64.to_radians();
     let a = predict(&setup, g4, theta0).unwrap();
     assert!(
-        a.rotor_speed_rad_s > setup.omega_lo_rad_s && a.rotor_speed_rad_s < setup.omega_hi_rad_s,
+        a.rotor_speed_rad_s > setup.speeds.lo_rad_s()
+            && a.rotor_speed_rad_s < setup.speeds.hi_rad_s(),
         "{a:?}"
     );
     assert!(

@@ -250,9 +250,8 @@ pub fn min_shaft_angle(
         Criterion::Exists => MapCriterion::Exists,
     };
     let options = MapOptions {
-        scan_points: scan.points,
         equilibrium: setup.options,
-        ..MapOptions::new(scan.min_rad_s(), scan.max_rad_s())
+        ..MapOptions::new(scan.speeds)
     };
     // 1° steps from the top of the range down (the map's columns follow the
     // flapping branches from the well-damped high angles), then bisected.

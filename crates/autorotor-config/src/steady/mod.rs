@@ -22,6 +22,7 @@ use autorotor_core::model::units::{deg_to_rad, rpm_to_rad_s};
 use autorotor_core::rotor_system::{Maneuver, RotorModel};
 use autorotor_core::steady::equilibria::EquilibriumOptions;
 use autorotor_core::steady::trim::TrimOptions;
+use autorotor_core::steady::SpeedRange;
 
 use crate::config::build::{model, steady_maneuver};
 use crate::config::resolved::EquilibriaCfg;
@@ -29,28 +30,34 @@ use crate::config::{Loaded, Resolved};
 use crate::error::AppError;
 use crate::format::{significant as sig, terse};
 
-/// The rotor-speed scan of `[equilibria]`.
+/// The rotor-speed scan of `[equilibria]`: the range in the file's rpm and
+/// as the core's [`SpeedRange`], and the release speed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scan {
     pub min_rpm: f64,
     pub max_rpm: f64,
-    pub points: usize,
     pub release_rpm: f64,
+    /// The range, rad/s, and its number of speeds, for the core's searches.
+    pub speeds: SpeedRange,
 }
 
 impl Scan {
-    fn new(e: &EquilibriaCfg) -> Scan {
-        Scan {
-            min_rpm: e.min_rotor_speed_rpm,
-            max_rpm: e.max_rotor_speed_rpm,
-            points: e.points,
+    fn new(e: &EquilibriaCfg) -> Result<Scan, AppError> {
+        let (min_rpm, max_rpm, points) = (e.min_rotor_speed_rpm, e.max_rotor_speed_rpm, e.points);
+        // The resolver checked the range (equilibria.*), so this holds.
+        let speeds = SpeedRange::from_rpm(min_rpm, max_rpm, points)
+            .map_err(|err| AppError::Usage(format!("[equilibria]: {err}")))?;
+        Ok(Scan {
+            min_rpm,
+            max_rpm,
             release_rpm: e.release_rotor_speed_rpm,
-        }
+            speeds,
+        })
     }
 
     /// The scanned speeds, rpm, evenly spaced from min to max (both included).
     pub fn speeds_rpm(&self) -> Vec<f64> {
-        let n = self.points.max(2);
+        let n = self.speeds.points();
         (0..n)
             .map(|k| {
                 if k + 1 == n {
@@ -62,14 +69,6 @@ impl Scan {
             .collect()
     }
 
-    pub fn min_rad_s(&self) -> f64 {
-        rpm_to_rad_s(self.min_rpm)
-    }
-
-    pub fn max_rad_s(&self) -> f64 {
-        rpm_to_rad_s(self.max_rpm)
-    }
-
     pub fn release_rad_s(&self) -> f64 {
         rpm_to_rad_s(self.release_rpm)
     }
@@ -78,7 +77,7 @@ impl Scan {
     pub fn describe(&self) -> String {
         format!(
             "{} rotor speeds from {} to {} rpm",
-            self.points,
+            self.speeds.points(),
             sig(self.min_rpm, 5),
             sig(self.max_rpm, 5)
         )
@@ -102,13 +101,10 @@ impl SteadySetup {
         autorotor_core::steady::equilibria::Equilibrium,
         autorotor_core::steady::equilibria::EquilibriumError,
     > {
-        let s = &self.scan;
         autorotor_core::steady::equilibria::autorotation_trim(
             &self.model,
             &self.maneuver,
-            s.min_rad_s(),
-            s.max_rad_s(),
-            s.points,
+            self.scan.speeds,
             self.options,
         )
     }
@@ -142,7 +138,7 @@ pub fn setup(loaded: &Loaded) -> Result<SteadySetup, AppError> {
         model: model(res, &loaded.src)?,
         maneuver: steady_maneuver(res),
         options: options(res),
-        scan: Scan::new(eq),
+        scan: Scan::new(eq)?,
     })
 }
 

@@ -52,7 +52,7 @@ impl ScanJson {
         ScanJson {
             min_rotor_speed_rpm: scan.min_rpm,
             max_rotor_speed_rpm: scan.max_rpm,
-            points: scan.points,
+            points: scan.speeds.points(),
             converged_points,
         }
     }

@@ -8,7 +8,7 @@
 
 use autorotor_core::model::units::{deg_to_rad, rad_to_deg, rpm_to_rad_s, G0_M_S2};
 use autorotor_core::steady::equilibria::{Equilibrium, TrimInput};
-use autorotor_core::steady::lift::{trim_to_lift, AutorotationSearch, LiftTrimError};
+use autorotor_core::steady::lift::{trim_to_lift, LiftTrimError};
 use autorotor_core::steady::trim::Trimmer;
 use serde::Serialize;
 
@@ -246,12 +246,6 @@ pub fn to_lift(
     lo: f64,
     hi: f64,
 ) -> Result<(Found, f64), AppError> {
-    let s = &setup.scan;
-    let search = AutorotationSearch {
-        omega_lo_rad_s: s.min_rad_s(),
-        omega_hi_rad_s: s.max_rad_s(),
-        scan_points: s.points,
-    };
     let found = trim_to_lift(
         &setup.model,
         &setup.maneuver,
@@ -262,7 +256,7 @@ pub fn to_lift(
         LIFT_SCAN_INTERVALS,
         lift_value_tolerance(input),
         Some(input.value(&setup.maneuver)),
-        search,
+        setup.scan.speeds,
         setup.options,
     )
     .map_err(|e| {
@@ -281,7 +275,7 @@ pub fn to_lift(
     let line = format!(
         "  trim to the rotor lift {} (free autorotation, scan of {}): {}\n",
         target.describe(),
-        s.describe(),
+        setup.scan.describe(),
         json.classification.describe()
     );
     Ok((

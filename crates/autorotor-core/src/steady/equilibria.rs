@@ -13,6 +13,7 @@ use crate::numerics::roots::{brent, RootError};
 use crate::rotor_system::{Maneuver, RotorModel};
 use crate::schedule::Schedule;
 use crate::steady::trim::{Chord, PeriodicTrim, TrimError, TrimOptions, Trimmer};
+use crate::steady::SpeedRange;
 
 /// One point of a torque curve.
 #[derive(Clone, Debug, PartialEq)]
@@ -597,23 +598,17 @@ fn interpolate(pts: &[(f64, f64)], x: f64) -> Option<f64> {
     Some(y0 + (y1 - y0) * (x - x0) / (x1 - x0))
 }
 
-/// Free autorotation trim: the stable equilibrium between `omega_lo_rad_s`
-/// and `omega_hi_rad_s` (scanned with `scan_points` trims, then refined).
-/// When several exist the fastest is returned (the one a spun-up rotor reaches).
+/// Free autorotation trim: the stable equilibrium in `speeds` (a trim at
+/// each of its speeds, then refined). When several exist the fastest is
+/// returned (the one a spun-up rotor reaches).
 pub fn autorotation_trim(
     model: &RotorModel,
     maneuver: &Maneuver,
-    omega_lo_rad_s: f64,
-    omega_hi_rad_s: f64,
-    scan_points: usize,
+    speeds: SpeedRange,
     options: EquilibriumOptions,
 ) -> Result<Equilibrium, EquilibriumError> {
     let mut analysis = TorqueAnalysis::new(model, maneuver, options);
-    let n = scan_points.max(2);
-    let omegas: Vec<f64> = (0..n)
-        .map(|k| omega_lo_rad_s + (omega_hi_rad_s - omega_lo_rad_s) * k as f64 / (n - 1) as f64)
-        .collect();
-    let curve = analysis.torque_curve(&omegas);
+    let curve = analysis.torque_curve(&speeds.speeds_rad_s());
     let equilibria = analysis.equilibria(&curve)?;
     if let Some(e) = equilibria
         .into_iter()
@@ -625,12 +620,15 @@ pub fn autorotation_trim(
     let ends = |p: Option<&TorquePoint>| p.and_then(|p| p.net_torque_nm()).unwrap_or(f64::NAN);
     let failed = curve.iter().filter(|p| p.trim.is_err()).count();
     Err(EquilibriumError::NoStableEquilibrium {
-        omega_lo_rad_s,
-        omega_hi_rad_s,
+        omega_lo_rad_s: speeds.lo_rad_s(),
+        omega_hi_rad_s: speeds.hi_rad_s(),
         torque_lo_nm: ends(curve.first()),
         torque_hi_nm: ends(curve.last()),
         detail: if failed > 0 {
-            format!(" ({failed} of {n} scan points did not trim)")
+            format!(
+                " ({failed} of {} scan points did not trim)",
+                speeds.points()
+            )
         } else {
             String::new()
         },

@@ -26,18 +26,7 @@ use crate::steady::equilibria::{
     autorotation_trim, Equilibrium, EquilibriumError, EquilibriumOptions, Stability,
     TorqueAnalysis, TrimInput,
 };
-
-/// Where the free autorotation is searched at each input value: the rotor
-/// speeds of its torque-curve scan.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct AutorotationSearch {
-    /// Lowest rotor speed scanned, rad/s (> 0).
-    pub omega_lo_rad_s: f64,
-    /// Highest rotor speed scanned, rad/s.
-    pub omega_hi_rad_s: f64,
-    /// Trims in the scan (≥ 2).
-    pub scan_points: usize,
-}
+use crate::steady::SpeedRange;
 
 /// The input value at which the free autorotation carries the target lift.
 #[derive(Clone, Debug, PartialEq)]
@@ -132,7 +121,8 @@ fn scanned_text(scanned: &[(f64, Option<f64>)]) -> String {
 /// (up when it falls short: lift rises with shaft angle, airspeed and
 /// collective), and, when that walk meets the end of the range or a value
 /// without autorotation, from `lo` up. The bracket is refined by Brent's
-/// method to `value_tolerance` (SI).
+/// method to `value_tolerance` (SI). At each input value the free
+/// autorotation is searched in `speeds`.
 #[allow(clippy::too_many_arguments)]
 pub fn trim_to_lift(
     model: &RotorModel,
@@ -144,18 +134,11 @@ pub fn trim_to_lift(
     intervals: usize,
     value_tolerance: f64,
     start: Option<f64>,
-    search: AutorotationSearch,
+    speeds: SpeedRange,
     options: EquilibriumOptions,
 ) -> Result<LiftTrim, LiftTrimError> {
     let full = |value: f64| -> Result<Equilibrium, EquilibriumError> {
-        autorotation_trim(
-            model,
-            &input.apply(maneuver, value),
-            search.omega_lo_rad_s,
-            search.omega_hi_rad_s,
-            search.scan_points,
-            options,
-        )
+        autorotation_trim(model, &input.apply(maneuver, value), speeds, options)
     };
     // The last equilibrium found: where the next evaluation starts from.
     let mut last: Option<Equilibrium> = None;
@@ -163,7 +146,7 @@ pub fn trim_to_lift(
         let m = input.apply(maneuver, value);
         let followed = last
             .as_ref()
-            .and_then(|e| follow_autorotation(model, &m, e, search, options));
+            .and_then(|e| follow_autorotation(model, &m, e, speeds, options));
         let e = match followed {
             Some(e) => e,
             None => full(value)?,
@@ -333,13 +316,13 @@ const FOLLOW_STEP: f64 = 0.015;
 /// of a nearby input value): ⟨Q⟩ is trimmed at the previous speed, warm from
 /// its periodic state, then at steps of `FOLLOW_STEP` in the direction ⟨Q⟩
 /// drives the rotor until it changes sign (at most 20 steps, inside the
-/// search range), and the sign change is refined. `None` when no stable
+/// range `speeds`), and the sign change is refined. `None` when no stable
 /// root is met that way: the caller searches the whole range.
 pub fn follow_autorotation(
     model: &RotorModel,
     maneuver: &Maneuver,
     previous: &Equilibrium,
-    search: AutorotationSearch,
+    speeds: SpeedRange,
     options: EquilibriumOptions,
 ) -> Option<Equilibrium> {
     let mut analysis = TorqueAnalysis::new(model, maneuver, options);
@@ -350,7 +333,7 @@ pub fn follow_autorotation(
     let (mut w, mut q) = (w0, q0);
     for _ in 0..20 {
         let next = w * (1.0 + direction * FOLLOW_STEP);
-        if next < search.omega_lo_rad_s || next > search.omega_hi_rad_s {
+        if !speeds.contains(next) {
             return None;
         }
         let q_next = analysis.net_torque(next).ok()?;

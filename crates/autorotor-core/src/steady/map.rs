@@ -13,16 +13,14 @@ use crate::steady::equilibria::{
     TrimInput,
 };
 use crate::steady::trim::{Chord, TrimError, TrimOptions, Trimmer};
+use crate::steady::SpeedRange;
 
 /// Options of an equilibrium map.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MapOptions {
-    /// Bottom of the rotor-speed range searched for equilibria, rad/s.
-    pub omega_min_rad_s: f64,
-    /// Top of the rotor-speed range searched for equilibria, rad/s.
-    pub omega_max_rad_s: f64,
-    /// Torque-curve points per shaft angle (uniform in Ω).
-    pub scan_points: usize,
+    /// The rotor speeds searched for equilibria, and the torque-curve points
+    /// per shaft angle (uniform in Ω; at least 3 are scanned).
+    pub speeds: SpeedRange,
     /// Trim options of the scan, which only needs the sign of ⟨Q⟩ away
     /// from its roots (a coarser azimuth step, a loose tolerance).
     pub scan_trim: TrimOptions,
@@ -40,15 +38,13 @@ pub struct MapOptions {
 }
 
 impl MapOptions {
-    /// Default options for the rotor-speed range `omega_min_rad_s`..`omega_max_rad_s`
-    /// (rad/s): 16 scan points, coarse scan trims (5° steps, 8 + 3 Gauss points), root
-    /// trims at 3° and 12 + 4 Gauss points, no full-accuracy refinement.
-    pub fn new(omega_min_rad_s: f64, omega_max_rad_s: f64) -> MapOptions {
+    /// Default options for the rotor speeds `speeds`: coarse scan trims (5°
+    /// steps, 8 + 3 Gauss points), root trims at 3° and 12 + 4 Gauss points,
+    /// no full-accuracy refinement.
+    pub fn new(speeds: SpeedRange) -> MapOptions {
         let equilibrium = EquilibriumOptions::default();
         MapOptions {
-            omega_min_rad_s,
-            omega_max_rad_s,
-            scan_points: 16,
+            speeds,
             scan_trim: TrimOptions {
                 step_rad: 5f64.to_radians(),
                 tolerance: 1e-4,
@@ -73,13 +69,7 @@ impl MapOptions {
     }
 
     fn scan(&self) -> Vec<f64> {
-        let n = self.scan_points.max(3);
-        (0..n)
-            .map(|k| {
-                self.omega_min_rad_s
-                    + (self.omega_max_rad_s - self.omega_min_rad_s) * k as f64 / (n - 1) as f64
-            })
-            .collect()
+        self.speeds.with_at_least(3).speeds_rad_s()
     }
 }
 
@@ -520,8 +510,8 @@ fn refine_around(
     options: &MapOptions,
 ) -> Option<Equilibrium> {
     let extension = 0.01 * w1;
-    let below = (w0 - extension).max(options.omega_min_rad_s);
-    let above = (w1 + extension).min(options.omega_max_rad_s);
+    let below = (w0 - extension).max(options.speeds.lo_rad_s());
+    let above = (w1 + extension).min(options.speeds.hi_rad_s());
     [(w0, w1), (below, w0), (w1, above)]
         .into_iter()
         .filter(|(lo, hi)| *lo > 0.0 && lo < hi)

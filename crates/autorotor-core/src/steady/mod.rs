@@ -3,8 +3,12 @@
 //! their stability, the hump speed and what a released rotor does
 //! ([`equilibria`]); the input at which the free autorotation carries a
 //! given lift, e.g. the aircraft's weight ([`lift`]); equilibria over the shaft angle ([`map`]).
+//! Each searches a range of rotor speeds, a [`SpeedRange`] ([`speeds`]).
 
 pub mod equilibria;
 pub mod lift;
 pub mod map;
+pub mod speeds;
 pub mod trim;
+
+pub use speeds::{SpeedRange, SpeedRangeError};

@@ -63,6 +63,7 @@ use crate::steady::equilibria::{
     autorotation_trim, solve_input_in_range, EquilibriumError, EquilibriumOptions, TrimInput,
 };
 use crate::steady::trim::PeriodicTrim;
+use crate::steady::SpeedRange;
 use std::f64::consts::PI;
 
 /// The TR 475 glide table as shipped in the repository (with its header).
@@ -259,12 +260,9 @@ pub struct Setup {
     pub equilibrium: EquilibriumOptions,
     /// Radial quadrature (lift-span and tip Gauss points).
     pub quadrature: (usize, usize),
-    /// Bottom of the rotor-speed range of the free autorotation search, rad/s.
-    pub omega_lo_rad_s: f64,
-    /// Top of the rotor-speed range of the free autorotation search, rad/s.
-    pub omega_hi_rad_s: f64,
-    /// Trims of the torque scan over that range.
-    pub scan_points: usize,
+    /// The rotor speeds of the free autorotation search, and the trims of
+    /// its torque scan.
+    pub speeds: SpeedRange,
     /// Bottom of the collective range of the calibration, rad.
     pub collective_lo_rad: f64,
     /// Top of the collective range of the calibration, rad.
@@ -289,9 +287,8 @@ impl Setup {
                 RotorModel::DEFAULT_LIFT_POINTS,
                 RotorModel::DEFAULT_TIP_POINTS,
             ),
-            omega_lo_rad_s: rpm_to_rad_s(80.0),
-            omega_hi_rad_s: rpm_to_rad_s(250.0),
-            scan_points: 6,
+            speeds: SpeedRange::from_rpm(80.0, 250.0, 6)
+                .expect("80 to 250 rpm at 6 speeds is a range"),
             collective_lo_rad: deg_to_rad(-2.0),
             collective_hi_rad: deg_to_rad(10.0),
         }
@@ -395,14 +392,7 @@ pub fn predict(
             why: glide.exclusion().unwrap_or("no inputs").to_string(),
         })?;
     let model = setup.model(glide);
-    let e = autorotation_trim(
-        &model,
-        &man,
-        setup.omega_lo_rad_s,
-        setup.omega_hi_rad_s,
-        setup.scan_points,
-        setup.equilibrium,
-    )?;
+    let e = autorotation_trim(&model, &man, setup.speeds, setup.equilibrium)?;
     Ok(Prediction::from_trim(
         &e.trim,
         glide,

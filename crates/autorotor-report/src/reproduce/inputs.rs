@@ -106,11 +106,13 @@ impl Input {
 
 /// Map options over the `[equilibria]` rotor-speed range of `setup`, with
 /// its trim options and `scan_points` torque-curve points per shaft angle.
-pub fn map_options(setup: &SteadySetup, scan_points: usize) -> MapOptions {
-    let mut options = MapOptions::new(setup.scan.min_rad_s(), setup.scan.max_rad_s());
-    options.scan_points = scan_points;
-    options.equilibrium = setup.options;
-    options
+pub fn map_options(setup: &SteadySetup, scan_points: usize) -> Result<MapOptions, AppError> {
+    let speeds = (setup.scan.speeds.with_points(scan_points))
+        .map_err(|e| AppError::Usage(format!("the map's scan: {e}")))?;
+    Ok(MapOptions {
+        equilibrium: setup.options,
+        ..MapOptions::new(speeds)
+    })
 }
 
 /// A TOML float literal.

@@ -254,7 +254,7 @@ pub fn run(settings: &Settings) -> Result<Maps, AppError> {
         .par_iter()
         .map(|&(collective_deg, level)| {
             let setup = input(collective_deg, level, &drag).steady_setup()?;
-            let options = map_options(&setup, settings.scan_points);
+            let options = map_options(&setup, settings.scan_points)?;
             let release = Criterion::Release {
                 omega0_rad_s: setup.scan.release_rad_s(),
             };

@@ -205,7 +205,7 @@ pub fn run(settings: &Settings, m: &Maps) -> Result<Study, AppError> {
         .map(|&(level, theta0, ramp_s)| {
             let input = table3_input(theta0, level, &m.drag, &DEFAULT);
             let setup = input.steady_setup()?;
-            let options = map_options(&setup, settings.scan_points);
+            let options = map_options(&setup, settings.scan_points)?;
             let (_, min) = minimum_shaft_angle_ramped(
                 &setup.model,
                 &setup.maneuver,
@@ -241,7 +241,7 @@ fn outcome(
 ) -> Result<Outcome, AppError> {
     // Table 3, θ0 = 0°, the shipped polar, release at 800 rpm.
     let setup = table3_input(0.0, DragLevel::Shipped, &m.drag, v).steady_setup()?;
-    let options = map_options(&setup, settings.scan_points);
+    let options = map_options(&setup, settings.scan_points)?;
     let (_, min) = minimum_shaft_angle_map(
         &setup.model,
         &setup.maneuver,

@@ -10,12 +10,13 @@
 //!   durations, and with the shipped NACA 0015 polar instead of the §12
 //!   parametric section: the two inputs the paper does not give.
 
-use autorotor_core::model::units::{rad_s_to_rpm, rpm_to_rad_s};
+use autorotor_core::model::units::rad_s_to_rpm;
 use autorotor_core::rotor_system::StateLayout;
 use autorotor_core::schedule::{Dip, Schedule};
 use autorotor_core::simulate::{simulate, AzimuthCrossing, Record, Recorder, Summary};
 use autorotor_core::steady::equilibria::Equilibrium;
 use autorotor_core::steady::map::{shaft_angle_map, MapOptions};
+use autorotor_core::steady::SpeedRange;
 use rayon::prelude::*;
 
 use super::inputs::{toml_num, Example, Input, FIG11, FIG12, FIG13, FIG14};
@@ -372,9 +373,12 @@ fn acceleration() -> Result<Acceleration, AppError> {
 fn settled(airfoil: Airfoil) -> Result<Equilibrium, AppError> {
     let setup = airfoil.apply(Input::example(&FIG13)).steady_setup()?;
     let (lo, hi, points) = SETTLED_SCAN_RPM;
-    let mut options = MapOptions::new(rpm_to_rad_s(lo), rpm_to_rad_s(hi));
-    options.scan_points = points;
-    options.equilibrium = setup.options;
+    let speeds = SpeedRange::from_rpm(lo, hi, points)
+        .map_err(|e| AppError::Usage(format!("the settled scan: {e}")))?;
+    let options = MapOptions {
+        equilibrium: setup.options,
+        ..MapOptions::new(speeds)
+    };
     let alpha = setup.maneuver.shaft_angle_rad.initial();
     let fail = |what: String| {
         unsolved(
