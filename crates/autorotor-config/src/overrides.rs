@@ -325,8 +325,10 @@ mod tests {
             raw.maneuver.collective_deg,
             Some(RawSchedule::Shaped(_))
         ));
+        assert!(!schema::given(&raw, "rotor.blades"));
         apply(&mut raw, &Override::number("rotor.blades", 4.0)).unwrap();
         assert_eq!(raw.rotor.blades, Some(4));
+        assert!(schema::given(&raw, "rotor.blades"));
         apply(&mut raw, &Override::number("equilibria.points", 10.0)).unwrap();
         assert_eq!(raw.equilibria.points, Some(10));
         set(&mut raw, "model.inflow", "\"quasi-static\"").unwrap();

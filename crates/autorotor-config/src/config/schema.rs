@@ -29,9 +29,11 @@ pub struct KeyInfo {
 /// ([`crate::overrides::apply`]).
 #[derive(Clone, Copy, Debug)]
 pub enum Field {
-    /// A value of the file, of the given kind, and how an override stores it.
+    /// A value of the file, of the given kind: whether the raw configuration
+    /// gives it, and how an override stores it.
     Value {
         kind: ValueKind,
+        given: fn(&RawConfig) -> bool,
         set: fn(&mut RawConfig, &toml::Value) -> Result<(), String>,
     },
     /// A `[maneuver]` schedule: a number, or a table whose keys are
@@ -64,6 +66,7 @@ macro_rules! at {
             concat!(stringify!($head) $(, ".", stringify!($tail))*),
             Field::Value {
                 kind: kind_of(|c: &mut RawConfig| &mut c.$head $(.$tail)*),
+                given: |c| c.$head $(.$tail)*.is_some(),
                 set: |c, v| store(&mut c.$head $(.$tail)*, v),
             },
         )
@@ -277,6 +280,17 @@ pub fn schedule_field(sub: &str) -> Option<Field> {
         .iter()
         .find(|i| i.path == sub)
         .map(|i| i.field)
+}
+
+/// Whether `raw` (the file, overrides applied) gives the value `path`
+/// (false for a path that is not a key of a value).
+pub fn given(raw: &RawConfig, path: &str) -> bool {
+    KEYS.iter()
+        .find(|k| k.path == path)
+        .is_some_and(|k| match k.field {
+            Field::Value { given, .. } => given(raw),
+            _ => false,
+        })
 }
 
 /// The kind of value of a key written without array indices, from its

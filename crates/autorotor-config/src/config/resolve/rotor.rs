@@ -4,10 +4,10 @@ use autorotor_core::model::presets;
 use autorotor_core::model::rotor::{HubKind, Rotation, Rotor};
 use autorotor_core::model::units::rpm_to_rad_s;
 
-use crate::config::raw::RawRotor;
 use crate::config::resolved::{
     InitialCfg, NumericsCfg, RotorCfg, StopsCfg, TeeterCfg, TeeterStopsCfg,
 };
+use crate::config::schema;
 use crate::error::ConfigError;
 
 use super::{with_unit, Res, Resolver, DEFAULT_TIP_LOSS};
@@ -373,33 +373,17 @@ impl Resolver<'_> {
     }
 }
 
-/// The keys of a teetering hub (`rotor.hub = "teetering"`) the file sets.
-fn teeter_keys_given(r: &RawRotor) -> impl Iterator<Item = &'static str> {
-    [
-        ("rotor.undersling_m", r.undersling_m.is_some()),
-        ("rotor.precone_deg", r.precone_deg.is_some()),
-        ("rotor.delta3_deg", r.delta3_deg.is_some()),
-        ("rotor.teeter_stop_deg", r.teeter_stop_deg.is_some()),
-        (
-            "rotor.teeter_stop_stiffness_nm_rad",
-            r.teeter_stop_stiffness_nm_rad.is_some(),
-        ),
-        (
-            "rotor.teeter_stop_damping_nm_s_rad",
-            r.teeter_stop_damping_nm_s_rad.is_some(),
-        ),
-        (
-            "rotor.teeter_spring_nm_rad",
-            r.teeter_spring_nm_rad.is_some(),
-        ),
-        (
-            "rotor.teeter_damper_nm_s_rad",
-            r.teeter_damper_nm_s_rad.is_some(),
-        ),
-    ]
-    .into_iter()
-    .filter_map(|(path, given)| given.then_some(path))
-}
+/// The keys of a teetering hub (`rotor.hub = "teetering"`).
+const TEETER_KEYS: &[&str] = &[
+    "rotor.undersling_m",
+    "rotor.precone_deg",
+    "rotor.delta3_deg",
+    "rotor.teeter_stop_deg",
+    "rotor.teeter_stop_stiffness_nm_rad",
+    "rotor.teeter_stop_damping_nm_s_rad",
+    "rotor.teeter_spring_nm_rad",
+    "rotor.teeter_damper_nm_s_rad",
+];
 
 impl Resolver<'_> {
     /// Whether the rotor has a teetering hub (`rotor.hub`, else the preset's).
@@ -463,7 +447,7 @@ impl Resolver<'_> {
     ) -> Res<Option<TeeterCfg>> {
         let r = &self.raw.rotor;
         if !self.teetering() {
-            if let Some(path) = teeter_keys_given(r).next() {
+            if let Some(path) = TEETER_KEYS.iter().find(|p| schema::given(self.raw, p)) {
                 return Err(self
                     .invalid(
                         path,
