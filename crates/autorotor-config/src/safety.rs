@@ -69,7 +69,7 @@ pub fn hump_at(setup: &SteadySetup, inputs: &Inputs) -> Option<HumpCheck> {
     Some(HumpCheck {
         hump_speed_rad_s: a.hump().map(|e| e.omega_rad_s),
         autorotation_rad_s: a.fastest_stable().map(|e| e.omega_rad_s),
-        range_rad_s: (held.scan.min_rad_s(), held.scan.max_rad_s()),
+        range_rad_s: (held.scan.speeds.lo_rad_s(), held.scan.speeds.hi_rad_s()),
     })
 }
 

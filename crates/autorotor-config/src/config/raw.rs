@@ -20,7 +20,7 @@ use serde::de::{self, DeserializeSeed, EnumAccess, MapAccess, SeqAccess, Variant
 use serde::{Deserialize, Deserializer};
 
 /// The whole file.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawConfig {
     pub preset: Option<String>,
@@ -51,7 +51,7 @@ pub struct RawConfig {
 }
 
 /// `[limits]`: the rotor's and the aircraft's limits a run is judged against.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawLimits {
     pub min_rotor_speed_rpm: Option<f64>,
@@ -60,7 +60,7 @@ pub struct RawLimits {
 }
 
 /// `[pilot]`: how the pilot flies `maneuver.load_factor`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawPilot {
     pub gain_deg: Option<f64>,
@@ -74,7 +74,7 @@ pub struct RawPilot {
 }
 
 /// `[safety]`: the thresholds of the verdict's rules.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawSafety {
     pub marginal_rotor_speed_fraction: Option<f64>,
@@ -83,14 +83,14 @@ pub struct RawSafety {
 }
 
 /// `[aircraft]`: what the rotor carries (for `trim --load-factor`).
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawAircraft {
     pub mass_kg: Option<f64>,
 }
 
 /// `[rotor]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawRotor {
     pub blades: Option<i64>,
@@ -126,7 +126,7 @@ pub struct RawRotor {
 
 /// `[airfoil]`: one struct for the four kinds; keys that do not belong to
 /// the chosen kind are rejected in [`super::resolve`].
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawAirfoil {
     pub kind: Option<AirfoilKind>,
@@ -156,7 +156,7 @@ pub enum AirfoilKind {
 }
 
 /// One polar file of `airfoil.files`.
-#[derive(Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawAirfoilFile {
     pub path: Option<String>,
@@ -164,7 +164,7 @@ pub struct RawAirfoilFile {
 }
 
 /// `[atmosphere]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawAtmosphere {
     pub altitude_m: Option<f64>,
@@ -173,7 +173,7 @@ pub struct RawAtmosphere {
 }
 
 /// `[model]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawModel {
     #[serde(default, deserialize_with = "by_name")]
@@ -190,7 +190,7 @@ pub struct RawModel {
 }
 
 /// `[numerics]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawNumerics {
     pub step_deg: Option<f64>,
@@ -203,7 +203,7 @@ pub struct RawNumerics {
 }
 
 /// `[initial]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawInitial {
     pub rotor_speed_rpm: Option<f64>,
@@ -249,7 +249,7 @@ impl<'de> Deserialize<'de> for PerBlade {
 
 /// `[equilibria]`: the rotor-speed range and release speed of the steady
 /// analyses (`trim`, `torque-curve`, `hump`, `sweep`).
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawEquilibria {
     pub min_rotor_speed_rpm: Option<f64>,
@@ -259,7 +259,7 @@ pub struct RawEquilibria {
 }
 
 /// `[maneuver]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawManeuver {
     pub duration_s: Option<f64>,

@@ -7,6 +7,7 @@ use autorotor_core::model::units::rpm_to_rad_s;
 use crate::config::resolved::{
     InitialCfg, NumericsCfg, RotorCfg, StopsCfg, TeeterCfg, TeeterStopsCfg,
 };
+use crate::config::schema;
 use crate::error::ConfigError;
 
 use super::{with_unit, Res, Resolver, DEFAULT_TIP_LOSS};
@@ -446,7 +447,7 @@ impl Resolver<'_> {
     ) -> Res<Option<TeeterCfg>> {
         let r = &self.raw.rotor;
         if !self.teetering() {
-            if let Some(path) = TEETER_KEYS.iter().find(|p| self.src.has(p)) {
+            if let Some(path) = TEETER_KEYS.iter().find(|p| schema::given(self.raw, p)) {
                 return Err(self
                     .invalid(
                         path,
