@@ -175,6 +175,8 @@ pub const BAND_OPACITY: f64 = 0.15;
 /// One line: `points` (x, y) in order; a non-finite y breaks the line.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Series {
+    /// Its legend entry; empty: none (a panel's only line, which its axis
+    /// label names).
     pub label: String,
     pub style: LineStyle,
     pub points: Vec<(f64, f64)>,
@@ -237,16 +239,9 @@ const SUPERSAMPLE: u32 = 2;
 /// Render `fig` into `path` (`.png` or `.svg`, from the extension), replacing
 /// the file whole. Errors name the file.
 pub fn save(fig: &Figure, path: &Path) -> Result<PathBuf, AppError> {
-    let format = ImageFormat::from_path(path).ok_or_else(|| {
-        AppError::Usage(format!(
-            "{}: a figure is written as PNG or SVG; name the file *.png or *.svg",
-            path.display()
-        ))
-    })?;
-    font::ensure_registered().map_err(AppError::Usage)?;
-    let (w, h) = fig
-        .size_px
-        .unwrap_or((1400, 130 + 420 * fig.panels.len().max(1) as u32));
+    if ImageFormat::from_path(path).is_none() {
+        return Err(not_an_image(path));
+    }
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
@@ -256,6 +251,32 @@ pub fn save(fig: &Figure, path: &Path) -> Result<PathBuf, AppError> {
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "figure".to_string());
+    render_staged(fig, &dir, &name)?.commit()
+}
+
+fn not_an_image(path: &Path) -> AppError {
+    AppError::Usage(format!(
+        "{}: a figure is written as PNG or SVG; name the file *.png or *.svg",
+        path.display()
+    ))
+}
+
+/// Render `fig` into a temporary beside `dir/name` (`.png` or `.svg`, from
+/// the extension of `name`), not yet renamed onto its name: the caller
+/// commits it, alone ([`Staged::commit`](crate::files::Staged::commit)) or
+/// as part of a set of outputs ([`Outputs`](crate::files::Outputs)). `dir`
+/// must exist. Errors name the file.
+pub fn render_staged(
+    fig: &Figure,
+    dir: &Path,
+    name: &str,
+) -> Result<crate::files::Staged, AppError> {
+    let path = dir.join(name);
+    let format = ImageFormat::from_path(&path).ok_or_else(|| not_an_image(&path))?;
+    font::ensure_registered().map_err(AppError::Usage)?;
+    let (w, h) = fig
+        .size_px
+        .unwrap_or((1400, 130 + 420 * fig.panels.len().max(1) as u32));
     let fail = |what: String| {
         AppError::io(
             format!("cannot draw {}", path.display()),
@@ -271,7 +292,15 @@ pub fn save(fig: &Figure, path: &Path) -> Result<PathBuf, AppError> {
                 root.present().map_err(|e| fail(e.to_string()))?;
             }
             text.push('\n');
-            crate::files::write(&dir, &name, &text)
+            let staged = crate::files::Staged::new(dir, name, "")?;
+            {
+                use std::io::Write as _;
+                staged
+                    .create()?
+                    .write_all(text.as_bytes())
+                    .map_err(|e| AppError::io(format!("cannot write {}", path.display()), e))?;
+            }
+            Ok(staged)
         }
         ImageFormat::Png => {
             let s = SUPERSAMPLE;
@@ -283,7 +312,7 @@ pub fn save(fig: &Figure, path: &Path) -> Result<PathBuf, AppError> {
             }
             let small = downsample(&big, (w, h), s);
             // The encoder picks the format from the extension: keep `.png` last.
-            let staged = crate::files::Staged::new(&dir, &name, ".png")?;
+            let staged = crate::files::Staged::new(dir, name, ".png")?;
             // Made new here (never a link planted at the name); the encoder
             // then writes into it.
             drop(staged.create()?);
@@ -294,7 +323,7 @@ pub fn save(fig: &Figure, path: &Path) -> Result<PathBuf, AppError> {
                     .and_then(|()| backend.present())
                     .map_err(|e| fail(e.to_string()))?;
             }
-            staged.commit()
+            Ok(staged)
         }
     }
 }
@@ -405,11 +434,12 @@ impl Scale {
     }
 }
 
-/// The legend entries: each distinct label once, with its first style.
+/// The legend entries: each distinct label once, with its first style (none
+/// for an empty label).
 fn legend_entries(fig: &Figure) -> Vec<(&str, LineStyle)> {
     let mut entries: Vec<(&str, LineStyle)> = Vec::new();
     for s in fig.panels.iter().flat_map(|p| &p.series) {
-        if !entries.iter().any(|(l, _)| *l == s.label) {
+        if !s.label.is_empty() && !entries.iter().any(|(l, _)| *l == s.label) {
             entries.push((&s.label, s.style));
         }
     }
