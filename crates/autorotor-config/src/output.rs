@@ -319,6 +319,30 @@ impl Recorder for MemoryRecorder {
     }
 }
 
+/// Columns of the history kept in memory while a [`CsvRecorder`] writes
+/// `history.csv` (what a figure of the run is drawn from), with every
+/// azimuth crossing.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct KeptHistory {
+    /// The kept columns, named as in `history.csv`.
+    pub channels: Vec<String>,
+    /// One row per `history.csv` row: the kept columns' values, in the order
+    /// of `channels` (NaN where the cell is empty).
+    pub rows: Vec<Vec<f64>>,
+    /// The rows of `azimuth.csv`.
+    pub crossings: Vec<AzimuthRow>,
+    /// The position of each kept column in a whole history row.
+    index: Vec<usize>,
+}
+
+impl KeptHistory {
+    /// The values of column `name`, in row order; `None` when it is not kept.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let i = self.channels.iter().position(|c| c == name)?;
+        Some(self.rows.iter().map(|r| r[i]).collect())
+    }
+}
+
 /// Streams records to `history.csv` and crossings to `azimuth.csv`.
 pub struct CsvRecorder {
     model: RotorModel,
@@ -331,6 +355,8 @@ pub struct CsvRecorder {
     pub last: Option<Derived>,
     /// The first write error; writing stops there and the run reports it.
     pub io_error: Option<io::Error>,
+    /// Columns kept in memory besides the files ([`CsvRecorder::keep`]).
+    pub kept: Option<KeptHistory>,
 }
 
 impl CsvRecorder {
@@ -354,7 +380,27 @@ impl CsvRecorder {
             crossings: 0,
             last: None,
             io_error: None,
+            kept: None,
         })
+    }
+
+    /// Keep the columns `names` of every history row in memory, and every
+    /// azimuth crossing ([`CsvRecorder::kept`]); a name the history does not
+    /// have (`teeter_deg` of an articulated rotor) is left out.
+    pub fn keep(&mut self, names: &[&str]) {
+        let header = history_header_of(&self.model);
+        let (channels, index) = names
+            .iter()
+            .filter_map(|n| {
+                let i = header.iter().position(|h| h == n)?;
+                Some((n.to_string(), i))
+            })
+            .unzip();
+        self.kept = Some(KeptHistory {
+            channels,
+            index,
+            ..KeptHistory::default()
+        });
     }
 
     fn write(&mut self, line: &str, history: bool) {
@@ -384,7 +430,15 @@ impl CsvRecorder {
 impl Recorder for CsvRecorder {
     fn record(&mut self, rec: &Record) {
         let d = derive(rec, &self.model);
-        let line = history_row(rec, &self.model, &d, self.degrees.as_ref());
+        let values = history_values(rec, &self.model, &d, self.degrees.as_ref());
+        if let Some(k) = &mut self.kept {
+            k.rows.push(k.index.iter().map(|&i| values[i]).collect());
+        }
+        let line = values
+            .into_iter()
+            .map(csv_num)
+            .collect::<Vec<_>>()
+            .join(",");
         self.write(&line, true);
         self.rows += 1;
         self.last = Some(d);
@@ -392,6 +446,9 @@ impl Recorder for CsvRecorder {
 
     fn crossing(&mut self, c: &AzimuthCrossing) {
         let a = AzimuthRow::of(c);
+        if let Some(k) = &mut self.kept {
+            k.crossings.push(a);
+        }
         let line = format!(
             "{},{},{},{}",
             csv_num(a.t_s),
