@@ -54,7 +54,10 @@ Trim the rotor at `equilibria.points` rotor speeds evenly spaced over the
   equilibria.json       each equilibrium (rotor speed, stability, root with slope or
                         jump, trim), the hump speed, and what a rotor released at
                         equilibria.release_rotor_speed_rpm does
-  config.resolved.toml  the configuration with every value explicit";
+  config.resolved.toml  the configuration with every value explicit
+  torque_curve.png/.svg with --plot: ⟨Q⟩ against rotor speed, the equilibria (stable:
+                        circles, unstable: diamonds), the hump speed, the autorotation
+                        and the release speed";
 
 const HUMP_ABOUT: &str = "\
 The hump speed (the lowest unstable equilibrium: released below it the rotor slows
@@ -96,6 +99,9 @@ Writes into DIR:
   sweep.config.toml   the configuration the values were written into (the input,
                       airfoil paths made absolute): the same sweep of it reproduces
                       the files byte for byte
+With --plot also sweep.png and sweep.svg: the results against the key (1-D), or one
+line per value of one key against the other (2-D; the key with more values on the x
+axis, at most 10 lines).
 Points run in parallel (--jobs); the files are the same whatever the number of
 jobs. With --shard K/N only the points i with i mod N = K − 1 run, and DIR gets
 sweep-part-K-of-N.json; `autorotor merge` joins the N parts into the files above,
@@ -115,7 +121,13 @@ Run a time simulation of the rotor described by CONFIG (TOML) and write into DIR
   azimuth.csv           each blade passing azimuth 0° and 180° (t_s, blade, azimuth_deg, beta_deg)
   summary.json          rotor-speed and flap extremes, initial and final state
   config.resolved.toml  the configuration with every default and preset value explicit;
-                        simulating it reproduces the run byte for byte";
+                        simulating it reproduces the run byte for byte
+  revolutions.csv       per-revolution means (rotor speed, lift, load factor, C_T, μ)
+  run.png, run.svg      with --plot: rotor speed (every row and per revolution, with the
+                        [limits]), shaft angle, load factor (with [aircraft] mass_kg, and
+                        the pilot's target), each blade's flap angle at ψ = 180° and 0°
+                        (with the stops and limits.clearance_flap_deg), the teeter angle
+                        of a teetering hub, and the stop contacts, against time";
 
 /// Simulator of autorotating (gyroplane) rotors: per-blade flapping and rotor-speed dynamics.
 #[derive(Debug, Parser)]
@@ -284,6 +296,10 @@ pub struct TorqueCurveArgs {
     /// Output directory (created if missing; existing output files are replaced).
     #[arg(long, short, value_name = "DIR")]
     pub out: PathBuf,
+    /// Also draw the curve: torque_curve.png and torque_curve.svg (⟨Q⟩ against rotor
+    /// speed, stable and unstable equilibria, the hump speed and the release).
+    #[arg(long)]
+    pub plot: bool,
     /// Print nothing on success.
     #[arg(long, short)]
     pub quiet: bool,
@@ -332,8 +348,12 @@ pub struct SimulateArgs {
     #[arg(long, short, value_name = "DIR", required_unless_present = "dry_run")]
     pub out: Option<PathBuf>,
     /// Check the configuration and print it resolved (every value explicit); run nothing.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "plot")]
     pub dry_run: bool,
+    /// Also draw the run: run.png and run.svg (rotor speed with its limits, shaft
+    /// angle, load factor, flapping at ψ = 0° and 180°, teeter, stop contacts).
+    #[arg(long)]
+    pub plot: bool,
     /// Print nothing on success.
     #[arg(long, short)]
     pub quiet: bool,
@@ -350,6 +370,10 @@ pub struct SafetyArgs {
     /// Print the safety record as JSON (the `safety` section of summary.json).
     #[arg(long)]
     pub json: bool,
+    /// Also draw the run into DIR (run.png, run.svg, as `simulate --plot`), with the
+    /// hump speed at the final inputs; needs --out.
+    #[arg(long, requires = "out")]
+    pub plot: bool,
     /// Print nothing on success.
     #[arg(long, short)]
     pub quiet: bool,
@@ -519,7 +543,9 @@ fn simulate(args: &SimulateArgs) -> Result<(), AppError> {
     let Some(out) = &args.out else {
         return Err(AppError::Usage("--out DIR is required".into()));
     };
-    let outcome = run::run(setup, res, out, run::Judging::default())?;
+    let source = crate::figures::source_name(&args.config);
+    let plot = args.plot.then_some(source.as_str());
+    let outcome = run::run(setup, res, out, run::Judging::default(), plot)?;
     if !args.quiet {
         print!("{}", human_summary(res, &outcome, out));
     }

@@ -20,7 +20,7 @@ mod commands;
 
 // The library crates' modules, under the names the commands use for them.
 use autorotor_config::{args, config, error, files, format, presets, source, steady};
-use autorotor_report::{plot, reproduce, run, sweep};
+use autorotor_report::{figures, plot, reproduce, run, sweep};
 
 fn main() -> std::process::ExitCode {
     cli::main()

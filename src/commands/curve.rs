@@ -6,6 +6,8 @@
 //! [`crate::steady::analyses`]' (shared with the Python package); this module
 //! prints them and writes the files.
 
+use std::path::PathBuf;
+
 use autorotor_core::steady::equilibria::JUMP_TOLERANCE;
 
 use super::{inputs_line, open_out, wrote};
@@ -13,6 +15,7 @@ use crate::args::RangeArg;
 use crate::cli::{Criterion, HumpArgs, TorqueCurveArgs};
 use crate::config::{self, Purpose, Resolved};
 use crate::error::AppError;
+use crate::figures;
 use crate::files;
 use crate::format::{csv_num, json_pretty, significant as sig};
 use crate::steady::analyses::{self, MIN_SHAFT_ANGLE_RANGE_DEG};
@@ -65,13 +68,35 @@ pub fn torque_curve(args: &TorqueCurveArgs) -> Result<(), AppError> {
     let (loaded, setup) = load(&args.config)?;
     let res = &loaded.resolved;
     let out = &args.out;
-    let resolved = open_out(out, res, &[TORQUE_CURVE_CSV, EQUILIBRIA_JSON])?;
+    let figure_names = figures::file_names(figures::torque_curve::STEM);
+    let mut stale = vec![TORQUE_CURVE_CSV, EQUILIBRIA_JSON];
+    stale.extend(figure_names.iter().map(String::as_str));
+    let resolved = open_out(out, res, &stale)?;
     let tc = analyses::torque_curve(res, &setup);
     let a = &tc.analysis;
-    // The scan first: it is written even when its equilibria are not found.
+    // The scan first: it is written even when its equilibria are not found
+    // (and so is its figure).
     let csv = files::write(out, TORQUE_CURVE_CSV, &a.csv(&setup.model))?;
-    let file = tc.equilibria?;
+    let plot = |file: Option<&analyses::EquilibriaFile>| -> Result<Vec<PathBuf>, AppError> {
+        if !args.plot {
+            return Ok(Vec::new());
+        }
+        let rows = a.rows(&setup.model);
+        let source = figures::source_name(&args.config);
+        let fig = figures::torque_curve::figure(&figures::torque_curve::CurveData::new(
+            &source, res, &setup, &rows, file,
+        ));
+        figures::save_both(&fig, out, figures::torque_curve::STEM)
+    };
+    let file = match tc.equilibria {
+        Ok(file) => file,
+        Err(e) => {
+            plot(None)?;
+            return Err(e);
+        }
+    };
     let json = files::write(out, EQUILIBRIA_JSON, &json_pretty(&file))?;
+    let pictures = plot(Some(&file))?;
     if !args.quiet {
         let mut text = steady::heading("torque-curve", res);
         text.push_str(&inputs_line(&file.header.inputs));
@@ -90,7 +115,10 @@ pub fn torque_curve(args: &TorqueCurveArgs) -> Result<(), AppError> {
             }
         }
         text.push_str(&release_line(&file.release));
-        text.push_str(&wrote(&[csv, json, resolved], out));
+        let mut paths = vec![csv, json];
+        paths.extend(pictures);
+        paths.push(resolved);
+        text.push_str(&wrote(&paths, out));
         print!("{text}");
     }
     Ok(())

@@ -20,11 +20,18 @@ pub fn run(args: &SafetyArgs) -> Result<(), AppError> {
     // The hump check needs the [equilibria] range (absent only for a rotor
     // that starts at rest with no [equilibria] keys).
     let steady_setup = steady::setup(&loaded).ok();
+    let source = crate::figures::source_name(&args.config);
     let judging = Judging {
         hump: steady_setup.as_ref(),
     };
     let (safety, stopped) = match &args.out {
-        Some(out) => match run::run_judged(setup, res, out, judging)? {
+        Some(out) => match run::run_judged(
+            setup,
+            res,
+            out,
+            judging,
+            args.plot.then_some(source.as_str()),
+        )? {
             Ok(o) => (o.safety, None),
             Err(s) => (s.safety, Some(AppError::Simulation(s.error))),
         },

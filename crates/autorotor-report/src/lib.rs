@@ -3,7 +3,8 @@
 //! What autorotor writes beyond one configuration's numbers: the files of a
 //! simulation run ([`run`]), sweeps of steady analyses over grids of
 //! configuration values with their shards and merge ([`sweep`]), the plot
-//! model and renderer with its embedded font ([`plot`]), and the
+//! model and renderer with its embedded font ([`plot`]), the figures of a
+//! run, a torque curve and a sweep ([`figures`]), and the
 //! reproduction of Niemi & Gowda's paper with its report ([`reproduce`]).
 //! The physics is in `autorotor-core`, the configuration in
 //! `autorotor-config`; the `autorotor` binary only parses its arguments.
@@ -12,6 +13,7 @@
 // use for them.
 use autorotor_config::{args, config, error, files, format, output, steady};
 
+pub mod figures;
 pub mod plot;
 pub mod reproduce;
 pub mod run;

@@ -19,6 +19,7 @@ use autorotor_core::simulate::{simulate, Both, SimulationError, Summary};
 use crate::config::build::RunSetup;
 use crate::config::Resolved;
 use crate::error::AppError;
+use crate::figures;
 use crate::files::{self, Outputs, Staged};
 use crate::output::{
     history_header_of, incomplete_summary_json, summary_json, AzimuthRow, CsvRecorder,
@@ -75,13 +76,18 @@ fn judge(
 /// and says `"complete": true`. A run stopped by a numerical failure keeps
 /// what it wrote and its `summary.json` says `"complete": false` and why; an
 /// interrupted run (SIGINT/SIGTERM) leaves none of the three.
+///
+/// With `plot` (the configuration's name for the title) the figure of the
+/// run ([`crate::figures::run`]) is written too, as `run.png` and `run.svg`,
+/// before `summary.json` (a stopped run's too).
 pub fn run(
     setup: RunSetup,
     resolved: &Resolved,
     out_dir: &Path,
     judging: Judging,
+    plot: Option<&str>,
 ) -> Result<Outcome, AppError> {
-    run_judged(setup, resolved, out_dir, judging)?.map_err(|s| AppError::Simulation(s.error))
+    run_judged(setup, resolved, out_dir, judging, plot)?.map_err(|s| AppError::Simulation(s.error))
 }
 
 /// A run stopped by a numerical failure, and how far it got.
@@ -98,10 +104,16 @@ pub fn run_judged(
     resolved: &Resolved,
     out_dir: &Path,
     judging: Judging,
+    plot: Option<&str>,
 ) -> Result<Result<Outcome, Stopped>, AppError> {
     files::ensure_dir(out_dir)?;
-    // Outputs left by an earlier run must not outlive a failed or interrupted one.
-    for name in [SUMMARY_JSON, HISTORY_CSV, AZIMUTH_CSV, REVOLUTIONS_CSV] {
+    // Outputs left by an earlier run must not outlive a failed or interrupted
+    // one (nor an earlier run's figure a run without one).
+    let figure_names = figures::file_names(figures::run::STEM);
+    for name in [SUMMARY_JSON, HISTORY_CSV, AZIMUTH_CSV, REVOLUTIONS_CSV]
+        .into_iter()
+        .chain(figure_names.iter().map(String::as_str))
+    {
         files::remove_stale(out_dir, name)?;
     }
     let resolved_path = files::write(out_dir, RESOLVED_TOML, &resolved.to_toml())?;
@@ -118,6 +130,9 @@ pub fn run_judged(
         azimuth.create()?,
     )
     .map_err(|e| AppError::io(format!("cannot write {}", history_path.display()), e))?;
+    if plot.is_some() {
+        recorder.keep(&figures::run::COLUMNS);
+    }
     let mut monitor = SafetyMonitor::new(&setup.model, setup.limits, &setup.rules);
     let result = simulate_into(&setup, &mut Both(&mut recorder, &mut monitor));
     let safety = judge(&setup, monitor, &result, judging);
@@ -129,6 +144,18 @@ pub fn run_judged(
     let azimuth_path = outputs.commit(azimuth)?;
     let revolutions_path =
         outputs.write(out_dir, REVOLUTIONS_CSV, &revolutions_csv(&safety.metrics))?;
+    let figure_paths = match (plot, &recorder.kept) {
+        (Some(source), Some(history)) => {
+            let fig = figures::run::figure(&figures::run::RunData {
+                source,
+                resolved,
+                history,
+                safety: &safety,
+            });
+            figures::save_both_into(&mut outputs, &fig, out_dir, figures::run::STEM)?
+        }
+        _ => Vec::new(),
+    };
     let input = SummaryInput {
         preset: resolved.preset.as_deref(),
         blades: resolved.rotor.blades,
@@ -158,13 +185,11 @@ pub fn run_judged(
         azimuth_crossings: recorder.crossings,
         last: recorder.last,
         safety,
-        files: vec![
-            history_path,
-            azimuth_path,
-            revolutions_path,
-            summary_path,
-            resolved_path,
-        ],
+        files: [history_path, azimuth_path, revolutions_path]
+            .into_iter()
+            .chain(figure_paths)
+            .chain([summary_path, resolved_path])
+            .collect(),
     }))
 }
 

@@ -107,6 +107,9 @@ pub struct MergeArgs {
     /// Output directory (created if missing; existing output files are replaced).
     #[cfg_attr(feature = "cli", arg(long, short, value_name = "DIR"))]
     pub out: PathBuf,
+    /// Also draw the merged sweep: sweep.png and sweep.svg (as `sweep --plot`).
+    #[cfg_attr(feature = "cli", arg(long))]
+    pub plot: bool,
     /// Print nothing on success.
     #[cfg_attr(feature = "cli", arg(long, short))]
     pub quiet: bool,
@@ -181,7 +184,18 @@ pub fn run(args: &MergeArgs) -> Result<(), AppError> {
         .map(|p| Part::read(p).map(|part| (p.display().to_string(), part)))
         .collect::<Result<Vec<_>, _>>()?;
     let c = join(&parts)?;
-    let written = write_outputs(&args.out, c.analysis, &c.grid, &c.config_text, &c.rows)?;
+    if args.plot {
+        super::check_plot(c.grid.axes.len(), None)?;
+    }
+    // The figure's title names the configuration the parts were swept over.
+    let written = write_outputs(
+        &args.out,
+        c.analysis,
+        &c.grid,
+        &c.config_text,
+        &c.rows,
+        args.plot.then_some(super::SWEEP_CONFIG),
+    )?;
     if !args.quiet {
         println!(
             "merged {} parts of {} points ({} converged); wrote {} in {}",

@@ -32,6 +32,7 @@ use toml_edit::DocumentMut;
 use crate::args::Arg;
 use crate::config::{self, schema, Loaded, Purpose};
 use crate::error::AppError;
+use crate::figures;
 use crate::files;
 
 use grid::{Grid, Shard};
@@ -93,6 +94,10 @@ pub struct SweepArgs {
     /// Worker threads, 1 to 256 [default: the number of CPUs]; never more than the points.
     #[cfg_attr(feature = "cli", arg(long, short, value_name = "N", value_parser = clap::value_parser!(u16).range(1..=crate::sweep::MAX_JOBS as i64)))]
     pub jobs: Option<u16>,
+    /// Also draw the results against the swept keys: sweep.png and sweep.svg (a grid
+    /// of one or two keys; not with --shard: `merge --plot` draws the merged sweep).
+    #[cfg_attr(feature = "cli", arg(long))]
+    pub plot: bool,
     /// Print nothing on success (no progress bar, no summary line).
     #[cfg_attr(feature = "cli", arg(long, short))]
     pub quiet: bool,
@@ -217,21 +222,54 @@ pub fn tables(
     rows::tables(&info, rows)
 }
 
-/// Write the files of a whole sweep; returns their paths.
+/// Write the files of a whole sweep; returns their paths. With `plot` (the
+/// configuration's name for the title) also its figure, `sweep.png` and
+/// `sweep.svg` ([`crate::figures::sweep`]); without, a figure left by an
+/// earlier sweep is removed.
 pub fn write_outputs(
     out: &Path,
     analysis: Analysis,
     grid: &Grid,
     config_text: &str,
     rows: &[Row],
+    plot: Option<&str>,
 ) -> Result<Vec<PathBuf>, AppError> {
     files::ensure_dir(out)?;
     let (csv, json) = tables(analysis, grid, config_text, rows);
-    Ok(vec![
+    let mut written = vec![
         files::write(out, SWEEP_CSV, &csv)?,
         files::write(out, SWEEP_JSON, &json)?,
         files::write(out, SWEEP_CONFIG, config_text)?,
-    ])
+    ];
+    match plot {
+        Some(source) => {
+            let fig = figures::sweep::figure(&figures::sweep::SweepData {
+                source,
+                analysis,
+                grid,
+                rows,
+            });
+            written.extend(figures::save_both(&fig, out, figures::sweep::STEM)?);
+        }
+        None => {
+            for name in figures::file_names(figures::sweep::STEM) {
+                files::remove_stale(out, &name)?;
+            }
+        }
+    }
+    Ok(written)
+}
+
+/// Refuse `--plot` (bad input, before any point is computed) for a shard
+/// or a grid of more than two keys.
+pub fn check_plot(axes: usize, shard: Option<Shard>) -> Result<(), AppError> {
+    if shard.is_some() {
+        return Err(AppError::Usage(
+            "--plot: a shard holds only part of the grid; draw the whole sweep with              `autorotor merge PARTS --out DIR --plot`"
+                .into(),
+        ));
+    }
+    figures::sweep::check(axes).map_err(|m| AppError::Usage(format!("--plot: {m}")))
 }
 
 /// The most worker threads `--jobs` accepts: far above any machine this
@@ -384,6 +422,9 @@ pub fn compute(
 
 /// Run `autorotor sweep`.
 pub fn run(args: &SweepArgs) -> Result<(), AppError> {
+    if args.plot {
+        check_plot(args.axes.len(), args.shard)?;
+    }
     let text = config::read(&args.config)?;
     let source = Source {
         name: args.config.display().to_string(),
@@ -402,7 +443,16 @@ pub fn run(args: &SweepArgs) -> Result<(), AppError> {
     let converged = c.rows.iter().filter(|r| r.converged).count();
     let (written, what) = match c.part() {
         None => (
-            write_outputs(&args.out, c.analysis, &c.grid, &c.config_text, &c.rows)?,
+            write_outputs(
+                &args.out,
+                c.analysis,
+                &c.grid,
+                &c.config_text,
+                &c.rows,
+                args.plot
+                    .then(|| figures::source_name(&args.config))
+                    .as_deref(),
+            )?,
             format!("sweep: {} points", c.grid.len()),
         ),
         Some(part) => {
