@@ -48,7 +48,7 @@ pub const COLUMNS: [&str; 5] = [
 /// Legend labels, also searched for by the tests in the SVG.
 pub const HISTORY_LABEL: &str = "every history row";
 pub const REVOLUTION_LABEL: &str = "per-revolution mean";
-pub const TARGET_LABEL: &str = "pilot's target n(t)";
+pub const TARGET_LABEL: &str = "target n(t) (maneuver.load_factor)";
 pub const CONTACT_LABEL: &str = "stop contact (start, deepest angle)";
 
 /// Samples of the pilot's target n(t) over the run.

@@ -46,10 +46,9 @@ pub fn check(axes: usize) -> Result<(), String> {
     }
 }
 
-/// What a sweep produced, for its figure.
+/// What a sweep produced, for its figure (the same for a sweep and for its
+/// shards merged: the title names no file).
 pub struct SweepData<'a> {
-    /// The configuration's name for the title.
-    pub source: &'a str,
     pub analysis: Analysis,
     pub grid: &'a Grid,
     /// The rows of `sweep.csv`, in grid order.
@@ -356,8 +355,7 @@ pub fn figure(d: &SweepData) -> Figure {
     let height = 220 + PANEL_PX * panels.len() as u32;
     Figure {
         title: format!(
-            "{}: {} analysis over {} ({} points, {converged} converged)",
-            d.source,
+            "sweep: {} analysis over {} ({} points, {converged} converged)",
             analysis_name(d.analysis),
             keys.join(" × "),
             d.grid.len()
@@ -366,5 +364,29 @@ pub fn figure(d: &SweepData) -> Figure {
         panels,
         legend_title,
         size_px: Some((1400, height)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_long_family_keeps_its_ends_and_at_most_max_family_lines() {
+        assert_eq!(family_indices(4), vec![0, 1, 2, 3]);
+        let picked = family_indices(25);
+        assert_eq!(picked.len(), MAX_FAMILY);
+        assert_eq!((picked[0], picked[MAX_FAMILY - 1]), (0, 24));
+        assert!(picked.windows(2).all(|w| w[0] < w[1]));
+        assert!(check(2).is_ok() && check(3).is_err());
+    }
+
+    #[test]
+    fn keys_are_labelled_with_their_units() {
+        assert_eq!(
+            key_label("maneuver.shaft_angle_deg"),
+            "maneuver.shaft_angle_deg [deg]"
+        );
+        assert_eq!(key_label("airfoil.cd0"), "airfoil.cd0 [–]");
     }
 }

@@ -187,14 +187,13 @@ pub fn run(args: &MergeArgs) -> Result<(), AppError> {
     if args.plot {
         super::check_plot(c.grid.axes.len(), None)?;
     }
-    // The figure's title names the configuration the parts were swept over.
     let written = write_outputs(
         &args.out,
         c.analysis,
         &c.grid,
         &c.config_text,
         &c.rows,
-        args.plot.then_some(super::SWEEP_CONFIG),
+        args.plot,
     )?;
     if !args.quiet {
         println!(

@@ -222,17 +222,16 @@ pub fn tables(
     rows::tables(&info, rows)
 }
 
-/// Write the files of a whole sweep; returns their paths. With `plot` (the
-/// configuration's name for the title) also its figure, `sweep.png` and
-/// `sweep.svg` ([`crate::figures::sweep`]); without, a figure left by an
-/// earlier sweep is removed.
+/// Write the files of a whole sweep; returns their paths. With `plot` also
+/// its figure, `sweep.png` and `sweep.svg` ([`crate::figures::sweep`]);
+/// without, a figure left by an earlier sweep is removed.
 pub fn write_outputs(
     out: &Path,
     analysis: Analysis,
     grid: &Grid,
     config_text: &str,
     rows: &[Row],
-    plot: Option<&str>,
+    plot: bool,
 ) -> Result<Vec<PathBuf>, AppError> {
     files::ensure_dir(out)?;
     let (csv, json) = tables(analysis, grid, config_text, rows);
@@ -241,20 +240,16 @@ pub fn write_outputs(
         files::write(out, SWEEP_JSON, &json)?,
         files::write(out, SWEEP_CONFIG, config_text)?,
     ];
-    match plot {
-        Some(source) => {
-            let fig = figures::sweep::figure(&figures::sweep::SweepData {
-                source,
-                analysis,
-                grid,
-                rows,
-            });
-            written.extend(figures::save_both(&fig, out, figures::sweep::STEM)?);
-        }
-        None => {
-            for name in figures::file_names(figures::sweep::STEM) {
-                files::remove_stale(out, &name)?;
-            }
+    if plot {
+        let fig = figures::sweep::figure(&figures::sweep::SweepData {
+            analysis,
+            grid,
+            rows,
+        });
+        written.extend(figures::save_both(&fig, out, figures::sweep::STEM)?);
+    } else {
+        for name in figures::file_names(figures::sweep::STEM) {
+            files::remove_stale(out, &name)?;
         }
     }
     Ok(written)
@@ -449,9 +444,7 @@ pub fn run(args: &SweepArgs) -> Result<(), AppError> {
                 &c.grid,
                 &c.config_text,
                 &c.rows,
-                args.plot
-                    .then(|| figures::source_name(&args.config))
-                    .as_deref(),
+                args.plot,
             )?,
             format!("sweep: {} points", c.grid.len()),
         ),

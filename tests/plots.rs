@@ -1,0 +1,566 @@
+//! The figures of a user's own runs, through the real binary: `simulate
+//! --plot` (run.png, run.svg), `safety --plot`, `torque-curve --plot` and
+//! `sweep --plot` / `merge --plot`. Each figure is a valid PNG and SVG,
+//! byte for byte the same on a rerun, says what the run's own files say
+//! (its axes cover the numbers of summary.json, sweep.csv, …; its guide
+//! lines are the configuration's limits; one marker per stop contact), and
+//! bad flags are refused with exit code 2 naming the flag.
+
+use std::fs;
+use std::path::Path;
+
+use tempfile::TempDir;
+
+mod common;
+use common::*;
+
+/// The 30 ft prototype through the Fig-14-like dip (4° → −4° → 4°) onto a
+/// droop stop at −1°, with limits of 340–480 rpm, a tail clearance of
+/// −0.5°, an aircraft mass (the load factor) and a coarse hump scan.
+const DIP_WITH_LIMITS: &str = r#"
+preset = "prototype-30ft"
+
+[rotor]
+flap_stop_up_deg = 25.0
+flap_stop_down_deg = -1.0
+
+[airfoil]
+kind = "parametric"
+
+[numerics]
+settle_revs = 10
+output_every_steps = 4
+
+[initial]
+rotor_speed_rpm = 380.0
+
+[maneuver]
+duration_s = 6.0
+airspeed_m_s = 36.48
+collective_deg = 6.0
+shaft_angle_deg = { dip = { base = 4.0, depth = 8.0, start_s = 0.5, down_s = 2.0, hold_s = 0.0, up_s = 2.0 } }
+
+[limits]
+min_rotor_speed_rpm = 340.0
+max_rotor_speed_rpm = 480.0
+clearance_flap_deg = -0.5
+
+[aircraft]
+mass_kg = 1000.0
+
+[equilibria]
+min_rotor_speed_rpm = 200.0
+max_rotor_speed_rpm = 500.0
+points = 6
+"#;
+
+/// A pilot flying the load factor 1 → 0.2 → 1 (tests/safety.rs' PILOTED,
+/// with a mass near the trim's weight).
+const PILOTED: &str = r#"
+preset = "prototype-30ft"
+
+[airfoil]
+kind = "parametric"
+
+[numerics]
+settle_revs = 10
+
+[initial]
+rotor_speed_rpm = 380.0
+
+[maneuver]
+duration_s = 3.0
+airspeed_m_s = 36.48
+collective_deg = 6.0
+shaft_angle_deg = 4.0
+load_factor = { dip = { base = 1.0, depth = 0.8, start_s = 0.5, down_s = 0.3, hold_s = 1.0, up_s = 0.3 } }
+
+[aircraft]
+mass_kg = 1269.2
+"#;
+
+fn json(text: &str) -> serde_json::Value {
+    serde_json::from_str(text).expect("valid JSON")
+}
+
+fn num(v: &serde_json::Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+fn read(dir: &Path, name: &str) -> Vec<u8> {
+    fs::read(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// The SVG of `dir/STEM.svg`, after checking that `STEM.png` and
+/// `STEM.svg` are a PNG and an SVG.
+fn figure(dir: &Path, stem: &str) -> String {
+    let png = read(dir, &format!("{stem}.png"));
+    assert!(
+        png.starts_with(b"\x89PNG\r\n\x1a\n"),
+        "{stem}.png is no PNG"
+    );
+    assert!(png.len() > 10_000, "{stem}.png is nearly empty");
+    let svg = String::from_utf8(read(dir, &format!("{stem}.svg"))).expect("UTF-8 SVG");
+    assert!(svg.starts_with("<svg ") && svg.trim_end().ends_with("</svg>"));
+    svg
+}
+
+/// The same figure files in both directories.
+fn same_figure(a: &Path, b: &Path, stem: &str) {
+    for ext in ["png", "svg"] {
+        let name = format!("{stem}.{ext}");
+        assert!(
+            read(a, &name) == read(b, &name),
+            "{name} differs on a rerun"
+        );
+    }
+}
+
+/// The texts of the SVG, in order, with their `text-anchor`.
+fn texts(svg: &str) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    let mut rest = svg;
+    while let Some(i) = rest.find("<text ") {
+        rest = &rest[i..];
+        let tag_end = rest.find('>').unwrap();
+        let tag = &rest[..tag_end];
+        let anchor = tag
+            .split("text-anchor=\"")
+            .nth(1)
+            .and_then(|s| s.split('"').next())
+            .unwrap_or("")
+            .to_string();
+        let close = rest.find("</text>").unwrap();
+        out.push((anchor, rest[tag_end + 1..close].trim().to_string()));
+        rest = &rest[close..];
+    }
+    out
+}
+
+/// The y-tick labels of each panel, top to bottom: each panel's labels are
+/// the right-aligned texts drawn one after the other.
+fn y_ticks(svg: &str) -> Vec<Vec<f64>> {
+    let mut panels: Vec<Vec<f64>> = Vec::new();
+    let mut open = false;
+    for (anchor, text) in texts(svg) {
+        if anchor == "end" {
+            let v: f64 = text.replace('−', "-").parse().unwrap_or_else(|_| {
+                panic!("y tick label `{text}` is not a number");
+            });
+            if !open {
+                panels.push(Vec::new());
+                open = true;
+            }
+            panels.last_mut().unwrap().push(v);
+        } else {
+            open = false;
+        }
+    }
+    panels
+}
+
+/// The axis of `ticks` (major ticks at a step, inside the axis' range)
+/// covers every one of `values`, and does not run far beyond them.
+fn covers(ticks: &[f64], values: &[f64], what: &str) {
+    assert!(ticks.len() >= 2, "{what}: ticks {ticks:?}");
+    let step = ticks[1] - ticks[0];
+    let (lo, hi) = (ticks[0] - step, ticks[ticks.len() - 1] + step);
+    let vlo = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let vhi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    assert!(
+        lo < vlo && vhi < hi,
+        "{what}: ticks {ticks:?} do not cover {vlo} to {vhi}"
+    );
+    assert!(
+        ticks[0] >= vlo - step && ticks[ticks.len() - 1] <= vhi + step,
+        "{what}: ticks {ticks:?} run far beyond {vlo} to {vhi}"
+    );
+}
+
+/// Black filled polygons: the stop-contact triangles (and the legend's one).
+fn contact_markers(svg: &str) -> usize {
+    svg.matches("<polygon opacity=\"1\" fill=\"#000000\"")
+        .count()
+}
+
+#[test]
+fn a_run_is_drawn_with_its_limits_its_stops_and_every_contact() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "dip.toml", DIP_WITH_LIMITS);
+    let out = tmp.path().join("out");
+    let o = autorotor(&[
+        "simulate",
+        path_str(&config),
+        "--out",
+        path_str(&out),
+        "--plot",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains(
+            "wrote history.csv, azimuth.csv, revolutions.csv, run.png, run.svg, summary.json, \
+             config.resolved.toml in"
+        ),
+        "{}",
+        stdout(&o)
+    );
+    let svg = figure(&out, "run");
+    let summary = json(&fs::read_to_string(out.join("summary.json")).unwrap());
+    let s = &summary["safety"];
+
+    // The title: the configuration, the rotor and the verdict with its rule.
+    let title = &texts(&svg)[0].1;
+    assert!(
+        title.starts_with("dip.toml: prototype-30ft, 3 blades"),
+        "{title}"
+    );
+    let verdict = s["verdict"].as_str().unwrap();
+    let rule = s["findings"][0]["rule"].as_str().unwrap().replace('_', " ");
+    assert!(
+        title.ends_with(&format!("safety verdict: {verdict} ({rule})")),
+        "{title}"
+    );
+    // The guide lines are the configuration's limits and stops.
+    for label in [
+        "minimum rotor speed 340 rpm",
+        "maximum rotor speed 480 rpm",
+        "lower flap stop −1°",
+        "tail clearance −0.5°",
+        "upper flap stop 25°",
+        "every history row",
+        "per-revolution mean",
+        "blade 1",
+        "blade 3",
+        "stop contact (start, deepest angle)",
+    ] {
+        assert!(svg.contains(label), "no `{label}` in run.svg");
+    }
+    // One marker per stop contact (and the legend's).
+    let contacts = s["contacts"].as_array().unwrap().len();
+    assert!(contacts > 0);
+    assert_eq!(contact_markers(&svg), contacts + 1);
+
+    // Panels: rotor speed, shaft angle, load factor, β at 180°, β at 0°.
+    let ticks = y_ticks(&svg);
+    assert_eq!(ticks.len(), 5, "{ticks:?}");
+    let r = &s["rotor_speed"];
+    covers(
+        &ticks[0],
+        &[num(&r["min_rpm"]), num(&r["max_rpm"]), 340.0, 480.0],
+        "rotor speed",
+    );
+    let n = &s["load_factor"];
+    covers(
+        &ticks[2],
+        &[num(&n["min"]), num(&n["max"]), 0.0],
+        "load factor",
+    );
+    // Over the tail: every blade's lowest flap angle there, and the contacts' angles.
+    let mut aft: Vec<f64> = s["flap_at_azimuth"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|b| [num(&b["aft_min_deg"]), num(&b["aft_max_deg"])])
+        .collect();
+    aft.push(-1.0);
+    covers(&ticks[4], &aft, "β at ψ = 0°");
+
+    // Deterministic: the same files on a rerun.
+    let again = tmp.path().join("again");
+    let o = autorotor(&[
+        "simulate",
+        path_str(&config),
+        "--out",
+        path_str(&again),
+        "--plot",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    same_figure(&out, &again, "run");
+
+    // Without --plot no figure, and an earlier run's figure is removed.
+    let o = simulate(&config, &again);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(!stdout(&o).contains("run.png"), "{}", stdout(&o));
+    assert!(!again.join("run.png").exists() && !again.join("run.svg").exists());
+}
+
+#[test]
+fn a_teetering_run_draws_its_teeter_angle_between_the_stops() {
+    let tmp = TempDir::new().unwrap();
+    let example = Path::new(ROOT).join("examples/teetering_pushover.toml");
+    let out = tmp.path().join("out");
+    let o = autorotor(&[
+        "simulate",
+        path_str(&example),
+        "--out",
+        path_str(&out),
+        "--plot",
+        "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let svg = figure(&out, "run");
+    assert!(svg.contains("teeter stop 7°") && svg.contains("teeter stop −7°"));
+    assert!(svg.contains("teeter angle [deg]"));
+    // No mass: no load factor. Rotor speed, shaft angle, β at 180° and 0°, teeter.
+    let ticks = y_ticks(&svg);
+    assert_eq!(ticks.len(), 5, "{ticks:?}");
+    let summary = json(&fs::read_to_string(out.join("summary.json")).unwrap());
+    let t = &summary["teeter"];
+    covers(
+        &ticks[4],
+        &[num(&t["min_deg"]), num(&t["max_deg"]), -7.0, 7.0],
+        "teeter",
+    );
+    let rpm = &summary["rotor_speed"];
+    covers(
+        &ticks[0],
+        &[num(&rpm["min_rpm"]), num(&rpm["max_rpm"])],
+        "rpm",
+    );
+}
+
+#[test]
+fn a_piloted_run_draws_the_load_factor_it_was_asked_for() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "pilot.toml", PILOTED);
+    let out = tmp.path().join("out");
+    let o = autorotor(&[
+        "simulate",
+        path_str(&config),
+        "--out",
+        path_str(&out),
+        "--plot",
+        "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let svg = figure(&out, "run");
+    for label in [
+        "target n(t) (maneuver.load_factor)",
+        "shaft angle α_s (pilot) [deg]",
+        "load factor n [g]",
+    ] {
+        assert!(svg.contains(label), "no `{label}` in run.svg");
+    }
+    // The load-factor axis covers the target (1 → 0.2 → 1) and what was flown.
+    let summary = json(&fs::read_to_string(out.join("summary.json")).unwrap());
+    let n = &summary["safety"]["load_factor"];
+    let ticks = y_ticks(&svg);
+    covers(
+        &ticks[2],
+        &[0.0, 0.2, 1.0, num(&n["min"]), num(&n["max"])],
+        "load factor",
+    );
+}
+
+#[test]
+fn safety_plot_draws_the_judged_run_and_needs_out() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "dip.toml", DIP_WITH_LIMITS);
+    let out = tmp.path().join("out");
+    let o = autorotor(&[
+        "safety",
+        path_str(&config),
+        "--out",
+        path_str(&out),
+        "--plot",
+        "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let svg = figure(&out, "run");
+    let summary = json(&fs::read_to_string(out.join("summary.json")).unwrap());
+    assert_eq!(summary["safety"]["hump_checked"], true);
+    // The hump speed at the final inputs is a guide line when there is one.
+    if let Some(h) = summary["safety"]["hump"]["hump_speed_rpm"].as_f64() {
+        assert!(svg.contains("hump speed at the final inputs"), "{h}");
+    }
+    let o = autorotor(&["safety", path_str(&config), "--plot"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--out"), "{}", stderr(&o));
+    let o = autorotor(&["simulate", path_str(&config), "--dry-run", "--plot"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--plot"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_torque_curve_is_drawn_with_its_equilibria() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "steady.toml", STEADY);
+    let out = tmp.path().join("out");
+    let o = autorotor(&[
+        "torque-curve",
+        path_str(&config),
+        "--out",
+        path_str(&out),
+        "--plot",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("torque_curve.png, torque_curve.svg"),
+        "{}",
+        stdout(&o)
+    );
+    let svg = figure(&out, "torque_curve");
+    let eq = json(&fs::read_to_string(out.join("equilibria.json")).unwrap());
+    let auto = num(&eq["autorotation_rpm"]);
+    assert!(svg.contains("stable equilibrium"));
+    assert!(
+        svg.contains(&format!("autorotation {auto:.2} rpm")),
+        "no autorotation {auto:.2} rpm in the SVG"
+    );
+    if let Some(h) = eq["hump_speed_rpm"].as_f64() {
+        assert!(svg.contains(&format!("hump speed {h:.2} rpm")));
+        assert!(svg.contains("unstable equilibrium"));
+    }
+    // The torque axis covers the scan's net torques and zero.
+    let csv = fs::read_to_string(out.join("torque_curve.csv")).unwrap();
+    let mut q: Vec<f64> = csv
+        .lines()
+        .skip(1)
+        .filter_map(|l| l.split(',').nth(2)?.parse().ok())
+        .collect();
+    assert_eq!(q.len(), 5, "{csv}");
+    q.push(0.0);
+    covers(&y_ticks(&svg)[0], &q, "net torque");
+
+    let again = tmp.path().join("again");
+    let o = autorotor(&[
+        "torque-curve",
+        path_str(&config),
+        "--out",
+        path_str(&again),
+        "--plot",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    same_figure(&out, &again, "torque_curve");
+}
+
+/// `sweep CONFIG ARGS --out DIR`.
+fn sweep(config: &Path, out: &Path, args: &[&str]) -> std::process::Output {
+    let mut all = vec!["sweep", path_str(config)];
+    all.extend_from_slice(args);
+    all.extend(["--out", path_str(out), "-q"]);
+    autorotor(&all)
+}
+
+#[test]
+fn a_sweep_is_drawn_against_its_keys_and_merges_to_the_same_figure() {
+    let tmp = TempDir::new().unwrap();
+    let config = write(tmp.path(), "steady.toml", STEADY);
+    // 1-D: the trim's net torque against the shaft angle.
+    let one = tmp.path().join("one");
+    let axis = [
+        "--values",
+        "maneuver.shaft_angle_deg=3,4,5",
+        "--analysis",
+        "trim",
+    ];
+    let o = sweep(&config, &one, &[&axis[..], &["--plot"]].concat());
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let svg = figure(&one, "sweep");
+    assert!(svg.contains("maneuver.shaft_angle_deg [deg]"));
+    assert!(svg.contains("net torque ⟨Q⟩ [N·m]"));
+    let csv = fs::read_to_string(one.join("sweep.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|h| *h == "net_torque_nm").unwrap();
+    let mut q: Vec<f64> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(col).unwrap().parse().unwrap())
+        .collect();
+    q.push(0.0);
+    covers(&y_ticks(&svg)[0], &q, "net torque");
+
+    // 2-D: one line per collective; sharded and merged, the same figure.
+    let two = tmp.path().join("two");
+    let grid = [
+        "--values",
+        "maneuver.shaft_angle_deg=3,4,5",
+        "--values",
+        "maneuver.collective_deg=5,6",
+        "--analysis",
+        "trim",
+    ];
+    let o = sweep(&config, &two, &[&grid[..], &["--plot"]].concat());
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let svg = figure(&two, "sweep");
+    assert!(
+        svg.contains("maneuver.collective_deg [deg]:"),
+        "no legend heading"
+    );
+    assert!(svg.contains("maneuver.shaft_angle_deg [deg]"), "no x label");
+    let parts = tmp.path().join("parts");
+    for k in ["1/2", "2/2"] {
+        let o = sweep(&config, &parts, &[&grid[..], &["--shard", k]].concat());
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    }
+    let merged = tmp.path().join("merged");
+    let o = autorotor(&[
+        "merge",
+        path_str(&parts),
+        "--out",
+        path_str(&merged),
+        "--plot",
+        "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    same_figure(&two, &merged, "sweep");
+
+    // --plot with a shard, or with three keys: refused before any point runs.
+    let o = sweep(
+        &config,
+        &parts,
+        &[&grid[..], &["--shard", "1/2", "--plot"]].concat(),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr_joined(&o).contains("--plot: a shard"),
+        "{}",
+        stderr(&o)
+    );
+    let three = [
+        &grid[..],
+        &["--values", "maneuver.airspeed_m_s=30,40", "--plot"],
+    ]
+    .concat();
+    let o = sweep(&config, &tmp.path().join("three"), &three);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr_joined(&o).contains("--plot: the figure of a sweep draws 1-D and 2-D"));
+    assert!(!tmp.path().join("three").exists());
+}
+
+#[test]
+fn the_readme_pushover_runs_as_the_readme_says() {
+    let tmp = TempDir::new().unwrap();
+    let example = Path::new(ROOT).join("examples/pushover_plot.toml");
+    let out = tmp.path().join("out");
+    let o = autorotor(&[
+        "simulate",
+        path_str(&example),
+        "--out",
+        path_str(&out),
+        "--plot",
+        "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let svg = figure(&out, "run");
+    let summary = json(&fs::read_to_string(out.join("summary.json")).unwrap());
+    let s = &summary["safety"];
+    assert_eq!(s["verdict"], "unsafe");
+    assert_eq!(format!("{:.1}", num(&s["rotor_speed"]["min_rpm"])), "332.6");
+    let contacts = s["contacts"].as_array().unwrap();
+    assert_eq!(contacts.len(), 6);
+    assert!(contacts.iter().all(|c| c["stop"] == "flap_down"));
+    assert_eq!(contact_markers(&svg), 7);
+    // The load factor starts at 1 g: the mass is the trim's lift over g0.
+    let revs = fs::read_to_string(out.join("revolutions.csv")).unwrap();
+    let n0: f64 = revs
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .nth(5)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((n0 - 1.0).abs() < 0.01, "{n0}");
+}
