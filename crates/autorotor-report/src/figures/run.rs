@@ -105,6 +105,27 @@ fn degrees(v: f64) -> String {
     format!("{}°", csv_num(v)).replace('-', "−")
 }
 
+/// A duration to 6 significant digits, without trailing zeros ("10", "0.000167").
+fn seconds(t: f64) -> String {
+    let s = sig(t, 6);
+    if s.contains('.') && !s.contains('e') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// The end of the run, s: of its metrics, or of its last row (a run stopped
+/// within its first step).
+fn end_time(d: &RunData) -> f64 {
+    let last = d.history.column("t_s").and_then(|t| t.last().copied());
+    [Some(d.safety.metrics.end_t_s), last]
+        .into_iter()
+        .flatten()
+        .filter(|t| t.is_finite())
+        .fold(0.0, f64::max)
+}
+
 /// The title: configuration, rotor, duration and the verdict with its rule.
 fn title(d: &RunData) -> String {
     let v = &d.safety.verdict;
@@ -118,7 +139,7 @@ fn title(d: &RunData) -> String {
         "{}: {}, {} s — safety verdict: {}{rule}",
         d.source,
         super::rotor_words(d.resolved),
-        csv_num(d.safety.metrics.end_t_s),
+        seconds(end_time(d)),
         v.level
     )
 }
@@ -359,12 +380,8 @@ pub fn figure(d: &RunData) -> Figure {
     panels.push(flap_panel(d, 180.0));
     panels.push(flap_panel(d, 0.0));
     panels.extend(teeter_panel(d));
-    let end = d.safety.metrics.end_t_s;
-    let end = if end > 0.0 && end.is_finite() {
-        end
-    } else {
-        1.0
-    };
+    let end = end_time(d);
+    let end = if end > 0.0 { end } else { 1.0 };
     let height = 200 + PANEL_PX * panels.len() as u32;
     Figure {
         title: title(d),

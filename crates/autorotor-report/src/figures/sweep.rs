@@ -158,7 +158,7 @@ fn panels(analysis: Analysis) -> Vec<PanelSpec> {
     p
 }
 
-/// "maneuver.shaft_angle_deg [deg]" (a key's unit from the schema; [–]
+/// `maneuver.shaft_angle_deg [deg]` (a key's unit from the schema; `[–]`
 /// without one).
 pub fn key_label(key: &str) -> String {
     let unit = schema::info(key).map_or("", |i| i.unit);
