@@ -54,30 +54,11 @@ max_rotor_speed_rpm = 500.0
 points = 6
 "#;
 
-/// A pilot flying the load factor 1 → 0.2 → 1 (tests/safety.rs' PILOTED,
+/// A pilot flying the load factor 1 → 0.2 → 1 (tests/scenarios/piloted_30ft.toml,
 /// with a mass near the trim's weight).
-const PILOTED: &str = r#"
-preset = "prototype-30ft"
-
-[airfoil]
-kind = "parametric"
-
-[numerics]
-settle_revs = 10
-
-[initial]
-rotor_speed_rpm = 380.0
-
-[maneuver]
-duration_s = 3.0
-airspeed_m_s = 36.48
-collective_deg = 6.0
-shaft_angle_deg = 4.0
-load_factor = { dip = { base = 1.0, depth = 0.8, start_s = 0.5, down_s = 0.3, hold_s = 1.0, up_s = 0.3 } }
-
-[aircraft]
-mass_kg = 1269.2
-"#;
+fn piloted() -> String {
+    format!("{PILOTED_30FT}\n[aircraft]\nmass_kg = 1269.2\n")
+}
 
 fn json(text: &str) -> serde_json::Value {
     serde_json::from_str(text).expect("valid JSON")
@@ -322,7 +303,7 @@ fn a_teetering_run_draws_its_teeter_angle_between_the_stops() {
 #[test]
 fn a_piloted_run_draws_the_load_factor_it_was_asked_for() {
     let tmp = TempDir::new().unwrap();
-    let config = write(tmp.path(), "pilot.toml", PILOTED);
+    let config = write(tmp.path(), "pilot.toml", &piloted());
     let out = tmp.path().join("out");
     let o = autorotor(&[
         "simulate",
@@ -571,7 +552,7 @@ fn the_readme_pushover_runs_as_the_readme_says() {
 #[test]
 fn an_envelope_is_drawn_with_its_verdicts() {
     let tmp = TempDir::new().unwrap();
-    let text = PILOTED.replace("duration_s = 3.0", "duration_s = 2.0");
+    let text = piloted().replace("duration_s = 3.0", "duration_s = 2.0");
     let config = write(tmp.path(), "pilot.toml", &text);
     let run = |out: &Path| {
         let o = autorotor(&[

@@ -298,27 +298,10 @@ fn bad_limits_are_refused_naming_the_key() {
 
 // ---- the load-factor pilot (docs/theory.md §20) ----------------------------
 
-/// The 30 ft rotor at 36.48 m/s and 4°, and a pilot asked for a pushover
-/// 1 → 0.2 → 1 g; `mass_kg` is filled in from `trim --rpm 380` (n = 1 at the start).
-const PILOTED: &str = r#"
-preset = "prototype-30ft"
-
-[airfoil]
-kind = "parametric"
-
-[numerics]
-settle_revs = 10
-
-[initial]
-rotor_speed_rpm = 380.0
-
-[maneuver]
-duration_s = 3.0
-airspeed_m_s = 36.48
-collective_deg = 6.0
-shaft_angle_deg = 4.0
-load_factor = { dip = { base = 1.0, depth = 0.8, start_s = 0.5, down_s = 0.3, hold_s = 1.0, up_s = 0.3 } }
-"#;
+/// The 30 ft rotor and a pilot asked for a pushover 1 → 0.2 → 1 g
+/// (tests/scenarios/piloted_30ft.toml); `mass_kg` is filled in from
+/// `trim --rpm 380` (n = 1 at the start).
+const PILOTED: &str = PILOTED_30FT;
 
 #[test]
 fn a_pilot_flies_the_load_factor_it_is_asked_for() {

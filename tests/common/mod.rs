@@ -55,6 +55,10 @@ pub fn simulate(config: &Path, out: &Path) -> Output {
 /// numerical stop (exit code 1) within a fraction of a second.
 pub const RUNAWAY_3FT: &str = include_str!("../scenarios/runaway_3ft.toml");
 
+/// The 30 ft rotor flown by a pilot through a pushover to 0.2 g, without
+/// the aircraft's mass (each test adds its own).
+pub const PILOTED_30FT: &str = include_str!("../scenarios/piloted_30ft.toml");
+
 /// The 30 ft rotor at the paper's operating point for the steady commands:
 /// no duration; a narrow rotor-speed range around the autorotation (about
 /// 375 rpm with the §12 parametric section, pinned here: the shipped NACA 0015

@@ -221,6 +221,24 @@ pub struct Extreme {
     pub t_s: f64,
 }
 
+impl Extreme {
+    /// Keep the smaller of this and `value` at `t_s`.
+    #[inline]
+    pub fn lower(&mut self, value: f64, t_s: f64) {
+        if value < self.value {
+            *self = Extreme { value, t_s };
+        }
+    }
+
+    /// Keep the larger of this and `value` at `t_s`.
+    #[inline]
+    pub fn raise(&mut self, value: f64, t_s: f64) {
+        if value > self.value {
+            *self = Extreme { value, t_s };
+        }
+    }
+}
+
 /// What a run produced, apart from the recorded history.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Summary {
@@ -676,12 +694,8 @@ fn check_domain(x: &[f64], t_s: f64, layout: &StateLayout) -> Result<(), Simulat
 
 fn track_extremes(s: &mut Summary, model: &RotorModel, t: f64, x: &[f64]) {
     let om = x[StateLayout::OMEGA];
-    if om < s.rotor_speed_min.value {
-        s.rotor_speed_min = Extreme { value: om, t_s: t };
-    }
-    if om > s.rotor_speed_max.value {
-        s.rotor_speed_max = Extreme { value: om, t_s: t };
-    }
+    s.rotor_speed_min.lower(om, t);
+    s.rotor_speed_max.raise(om, t);
     let b = model.blades();
     let layout = model.layout();
     if let Some(t) = model.rotor.teeter() {
@@ -691,18 +705,8 @@ fn track_extremes(s: &mut Summary, model: &RotorModel, t: f64, x: &[f64]) {
     }
     for n in 0..b {
         let beta = layout.view(x).flap_rad(n);
-        if beta < s.flap_min[n].value {
-            s.flap_min[n] = Extreme {
-                value: beta,
-                t_s: t,
-            };
-        }
-        if beta > s.flap_max[n].value {
-            s.flap_max[n] = Extreme {
-                value: beta,
-                t_s: t,
-            };
-        }
+        s.flap_min[n].lower(beta, t);
+        s.flap_max[n].raise(beta, t);
         if let Some(stops) = model.rotor.flap_stops {
             if beta > stops.up_rad || beta < stops.down_rad {
                 s.stop_contact = true;

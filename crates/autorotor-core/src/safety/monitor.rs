@@ -185,16 +185,14 @@ pub struct SafetyMetrics {
     pub recovery: Recovery,
 }
 
+/// Keep the smaller of `e` (none yet: `value`) and `value` at `t_s`.
 fn lower(e: &mut Option<Extreme>, value: f64, t_s: f64) {
-    if !e.is_some_and(|e| value >= e.value) {
-        *e = Some(Extreme { value, t_s });
-    }
+    e.get_or_insert(Extreme { value, t_s }).lower(value, t_s);
 }
 
+/// Keep the larger of `e` (none yet: `value`) and `value` at `t_s`.
 fn raise(e: &mut Option<Extreme>, value: f64, t_s: f64) {
-    if !e.is_some_and(|e| value <= e.value) {
-        *e = Some(Extreme { value, t_s });
-    }
+    e.get_or_insert(Extreme { value, t_s }).raise(value, t_s);
 }
 
 impl SafetyMetrics {
@@ -648,18 +646,8 @@ impl SafetyMonitor {
         m.end_t_s = t;
         m.final_rotor_speed_rad_s = omega;
         m.final_inputs = Some(rec.inputs);
-        if omega < m.rotor_speed_min.value {
-            m.rotor_speed_min = Extreme {
-                value: omega,
-                t_s: t,
-            };
-        }
-        if omega > m.rotor_speed_max.value {
-            m.rotor_speed_max = Extreme {
-                value: omega,
-                t_s: t,
-            };
-        }
+        m.rotor_speed_min.lower(omega, t);
+        m.rotor_speed_max.raise(omega, t);
         if let Some(w) = self.weight_n {
             let n = s1.lift_n / w;
             lower(&mut m.load_factor_min, n, t);
@@ -667,18 +655,8 @@ impl SafetyMonitor {
         }
         for n in 0..view.blades() {
             let beta = view.flap_rad(n);
-            if beta < m.flap_min[n].value {
-                m.flap_min[n] = Extreme {
-                    value: beta,
-                    t_s: t,
-                };
-            }
-            if beta > m.flap_max[n].value {
-                m.flap_max[n] = Extreme {
-                    value: beta,
-                    t_s: t,
-                };
-            }
+            m.flap_min[n].lower(beta, t);
+            m.flap_max[n].raise(beta, t);
         }
         if let Some((teeter, _)) = view.teeter_rad() {
             lower(&mut m.teeter_min, teeter, t);
