@@ -612,3 +612,23 @@ fn regress_autogyro_pushover_example() {
     );
     assert!((num(&c["start_t_s"]) - 1.340).abs() < 0.002, "{c}");
 }
+
+/// examples/autogyro_parabola.toml (our own result, pinned): a pull-up to
+/// 1.6 g slows the aircraft and speeds the rotor up; the sharp pushover to
+/// 0 g that follows puts blade 1 on the teeter stop.
+#[test]
+fn regress_autogyro_parabola_example() {
+    let config = Path::new(ROOT).join("examples/autogyro_parabola.toml");
+    let o = autorotor(&["safety", path_str(&config), "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let j = json(&stdout(&o));
+    assert_eq!(j["verdict"], "unsafe", "{j}");
+    let c = &j["contacts"][0];
+    assert_eq!((c["stop"].as_str(), c["blade"].as_u64()), (Some("teeter"), Some(1)), "{c}");
+    assert!((num(&c["start_t_s"]) - 2.853).abs() < 0.002, "{c}");
+    let r = &j["rotor_speed"];
+    assert!((num(&r["max_rpm"]) - 458.5).abs() < 0.05, "{r}");
+    assert_eq!(j["recovery"]["fell_below_at_s"], serde_json::Value::Null);
+    let lf = &j["load_factor"];
+    assert!((num(&lf["revolution_mean_max"]) - 1.602).abs() < 0.001, "{lf}");
+}
