@@ -624,11 +624,18 @@ fn regress_autogyro_parabola_example() {
     let j = json(&stdout(&o));
     assert_eq!(j["verdict"], "unsafe", "{j}");
     let c = &j["contacts"][0];
-    assert_eq!((c["stop"].as_str(), c["blade"].as_u64()), (Some("teeter"), Some(1)), "{c}");
+    assert_eq!(
+        (c["stop"].as_str(), c["blade"].as_u64()),
+        (Some("teeter"), Some(1)),
+        "{c}"
+    );
     assert!((num(&c["start_t_s"]) - 2.853).abs() < 0.002, "{c}");
     let r = &j["rotor_speed"];
     assert!((num(&r["max_rpm"]) - 458.5).abs() < 0.05, "{r}");
     assert_eq!(j["recovery"]["fell_below_at_s"], serde_json::Value::Null);
     let lf = &j["load_factor"];
-    assert!((num(&lf["revolution_mean_max"]) - 1.602).abs() < 0.001, "{lf}");
+    assert!(
+        (num(&lf["revolution_mean_max"]) - 1.602).abs() < 0.001,
+        "{lf}"
+    );
 }
