@@ -124,16 +124,16 @@ pub struct AzimuthCrossing {
 }
 
 /// Give the step that reached `x` at `t_s` to a recorder that wants every
-/// step, and record it when it is an output step (`output`); the loads are
-/// evaluated once for both.
+/// step (`stepping`, [`Recorder::wants_steps`]), and record it when it is an
+/// output step (`output`); the loads are evaluated once for both.
 fn step_state(
     recorder: &mut dyn Recorder,
     sys: &RotorSystem<'_>,
     t_s: f64,
     x: &[f64],
+    stepping: bool,
     output: bool,
 ) {
-    let stepping = recorder.wants_steps();
     if !(stepping || output) {
         return;
     }
@@ -545,8 +545,9 @@ pub fn simulate(
     let initial_state = x.clone();
     let mut t = 0.0;
     let recording = recorder.wants_records();
+    let stepping = recorder.wants_steps();
     let closed_loop = source.closed_loop();
-    step_state(recorder, &sys, t, &x, recording);
+    step_state(recorder, &sys, t, &x, stepping, recording);
     let mut summary = Summary {
         steps: 0,
         final_time_s: 0.0,
@@ -601,7 +602,7 @@ pub fn simulate(
         step += 1;
         if let Err(e) = check_domain(&x, t_new, &layout) {
             // The state that left the domain is the last record.
-            step_state(recorder, &sys, t_new, &x, recording);
+            step_state(recorder, &sys, t_new, &x, stepping, recording);
             return Err(e);
         }
         let tip_speed_m_s = x[StateLayout::OMEGA].abs() * model.rotor.radius_m;
@@ -623,7 +624,7 @@ pub fn simulate(
         t = t_new;
         track_extremes(&mut summary, model, t, &x);
         let output = recording && (step % spec.output_every_steps.max(1) == 0 || t >= end);
-        step_state(recorder, &sys, t, &x, output);
+        step_state(recorder, &sys, t, &x, stepping, output);
         if closed_loop {
             // The recorders fed the step back into the inputs.
             sys.rhs(t, &x, &mut dx);

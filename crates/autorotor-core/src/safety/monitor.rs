@@ -372,6 +372,8 @@ pub struct SafetyMonitor {
     weight_n: Option<f64>,
     metrics: SafetyMetrics,
     previous: Option<(Sample, Vec<StopProbe>)>,
+    /// The buffer the next step's probes are written into.
+    spare_probes: Vec<StopProbe>,
     revolution: Option<RevolutionSums>,
     open: Vec<Option<OpenContact>>,
 }
@@ -424,6 +426,7 @@ impl SafetyMonitor {
                 },
             },
             previous: None,
+            spare_probes: Vec::new(),
             revolution: None,
             open: vec![None; if teeter.is_some() { 1 } else { b }],
         }
@@ -479,20 +482,20 @@ impl SafetyMonitor {
         }
     }
 
-    /// The angles the stops act on: each blade's flap angle, or the teeter angle.
-    fn probes(&self, rec: &Record) -> Vec<StopProbe> {
+    /// The angles the stops act on, into `out`: each blade's flap angle, or
+    /// the teeter angle.
+    fn probes_into(&self, rec: &Record, out: &mut Vec<StopProbe>) {
         let view = self.model.layout().view(rec.state);
+        out.clear();
         match view.teeter_rad() {
-            Some((angle_rad, rate_rad_s)) => vec![StopProbe {
+            Some((angle_rad, rate_rad_s)) => out.push(StopProbe {
                 angle_rad,
                 rate_rad_s,
-            }],
-            None => (0..self.model.blades())
-                .map(|n| StopProbe {
-                    angle_rad: view.flap_rad(n),
-                    rate_rad_s: view.flap_rate_rad_s(n),
-                })
-                .collect(),
+            }),
+            None => out.extend((0..self.model.blades()).map(|n| StopProbe {
+                angle_rad: view.flap_rad(n),
+                rate_rad_s: view.flap_rate_rad_s(n),
+            })),
         }
     }
 
@@ -622,7 +625,9 @@ impl SafetyMonitor {
 
     fn step_sample(&mut self, rec: &Record) {
         let s1 = self.sample(rec);
-        let p1 = self.probes(rec);
+        // The probes alternate between two buffers: no allocation per step.
+        let mut p1 = std::mem::take(&mut self.spare_probes);
+        self.probes_into(rec, &mut p1);
         let view = self.model.layout().view(rec.state);
         let m = &mut self.metrics;
         let t = s1.t_s;
@@ -706,6 +711,7 @@ impl SafetyMonitor {
             &s1,
             &p1,
         );
+        self.spare_probes = previous.map(|(_, p)| p).unwrap_or_default();
         self.previous = Some((s1, p1));
     }
 

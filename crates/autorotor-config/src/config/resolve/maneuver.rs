@@ -5,6 +5,7 @@ use autorotor_core::schedule::{Dip, Interpolation, Schedule, ScheduleError};
 
 use crate::config::raw::{RawSchedule, RawShape};
 use crate::config::resolved::{ManeuverCfg, PilotCfg};
+use crate::config::schema;
 use crate::config::Purpose;
 use crate::error::ConfigError;
 use crate::format::user_units;
@@ -102,22 +103,14 @@ impl Resolver<'_> {
     ) -> Res<(Option<Schedule>, Option<PilotCfg>)> {
         let raw = &self.raw.pilot;
         let Some(n) = &self.raw.maneuver.load_factor else {
-            if let Some(key) = [
-                ("gain_deg", raw.gain_deg.is_some()),
-                ("integral_deg_s", raw.integral_deg_s.is_some()),
-                ("response_hz", raw.response_hz.is_some()),
-                ("damping_ratio", raw.damping_ratio.is_some()),
-                ("feel_lag_s", raw.feel_lag_s.is_some()),
-                ("min_shaft_angle_deg", raw.min_shaft_angle_deg.is_some()),
-                ("max_shaft_angle_deg", raw.max_shaft_angle_deg.is_some()),
-                ("flight_path", raw.flight_path.is_some()),
-            ]
-            .iter()
-            .find_map(|(k, given)| given.then_some(*k))
+            // Any [pilot] key the file gives, found by the key registry.
+            if let Some(path) = schema::KEYS
+                .iter()
+                .map(|k| k.path)
+                .find(|p| p.starts_with("pilot.") && schema::given(self.raw, p))
             {
-                let path = format!("pilot.{key}");
                 return Err(self.invalid(
-                    &path,
+                    path,
                     &[],
                     format!("`{path}` is given but there is no pilot: `[pilot]` flies `maneuver.load_factor`, which is not given"),
                     "give maneuver.load_factor, or remove [pilot]".into(),
