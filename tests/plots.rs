@@ -165,7 +165,7 @@ fn contact_markers(svg: &str) -> usize {
 }
 
 #[test]
-fn a_run_is_drawn_with_its_limits_its_stops_and_every_contact() {
+fn report_run_figure_draws_its_limits_its_stops_and_every_contact() {
     let tmp = TempDir::new().unwrap();
     let config = write(tmp.path(), "dip.toml", DIP_WITH_LIMITS);
     let out = tmp.path().join("out");
@@ -266,7 +266,7 @@ fn a_run_is_drawn_with_its_limits_its_stops_and_every_contact() {
 }
 
 #[test]
-fn a_teetering_run_draws_its_teeter_angle_between_the_stops() {
+fn report_teetering_run_figure_draws_the_teeter_angle_between_the_stops() {
     let tmp = TempDir::new().unwrap();
     let example = Path::new(ROOT).join("examples/teetering_pushover.toml");
     let out = tmp.path().join("out");
@@ -301,7 +301,7 @@ fn a_teetering_run_draws_its_teeter_angle_between_the_stops() {
 }
 
 #[test]
-fn a_piloted_run_draws_the_load_factor_it_was_asked_for() {
+fn report_piloted_run_figure_draws_the_load_factor_it_was_asked_for() {
     let tmp = TempDir::new().unwrap();
     let config = write(tmp.path(), "pilot.toml", &piloted());
     let out = tmp.path().join("out");
@@ -363,7 +363,7 @@ fn safety_plot_draws_the_judged_run_and_needs_out() {
 }
 
 #[test]
-fn a_torque_curve_is_drawn_with_its_equilibria() {
+fn report_torque_curve_figure_draws_its_equilibria() {
     let tmp = TempDir::new().unwrap();
     let config = write(tmp.path(), "steady.toml", STEADY);
     let out = tmp.path().join("out");
@@ -424,7 +424,7 @@ fn sweep(config: &Path, out: &Path, args: &[&str]) -> std::process::Output {
 }
 
 #[test]
-fn a_sweep_is_drawn_against_its_keys_and_merges_to_the_same_figure() {
+fn report_sweep_figure_draws_its_keys_and_merges_to_the_same_figure() {
     let tmp = TempDir::new().unwrap();
     let config = write(tmp.path(), "steady.toml", STEADY);
     // 1-D: the trim's net torque against the shaft angle.
@@ -550,7 +550,7 @@ fn the_readme_pushover_runs_as_the_readme_says() {
 /// title counting the verdicts of sweep.csv, its rotor-speed axis covering
 /// the rows; a rerun draws the same bytes.
 #[test]
-fn an_envelope_is_drawn_with_its_verdicts() {
+fn report_envelope_figure_draws_its_verdicts() {
     let tmp = TempDir::new().unwrap();
     let text = piloted().replace("duration_s = 3.0", "duration_s = 2.0");
     let config = write(tmp.path(), "pilot.toml", &text);
