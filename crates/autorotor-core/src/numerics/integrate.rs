@@ -39,8 +39,10 @@ impl Rk4 {
     }
 
     /// As [`Rk4::step`], with the derivative at the start already known
-    /// (`dxdt0 = f(t, x)`, e.g. the end derivative of the previous step), so a
-    /// step costs three new evaluations; on return `dxdt0` holds f(t + h, x).
+    /// (`dxdt0 = f(t, x)`, e.g. the end derivative of the previous step): three
+    /// stage evaluations, then f(t + h, x) into `dxdt0` (four in all, as
+    /// [`Rk4::step`]; the end derivative serves the caller, e.g. for Hermite
+    /// interpolation, and the next step).
     pub fn step_known_start<S: OdeSystem + ?Sized>(
         &mut self,
         sys: &S,

@@ -487,6 +487,36 @@ impl<'a> TorqueAnalysis<'a> {
         }))
     }
 
+    /// The fastest stable root of ⟨Q⟩ among `speeds` (docs/theory.md §8.4):
+    /// trims from the top speed down, each warm-started from the one above
+    /// (the branch a spun-up rotor follows as it slows), until ⟨Q⟩ turns
+    /// from negative above to positive below; that bracket is refined as
+    /// [`TorqueAnalysis::equilibria`] refines it, so the root is the one the
+    /// whole scan finds. `None` when this cannot decide: a trim fails, the
+    /// crossing is a jump of ⟨Q⟩ (located only on cold-started trims), or
+    /// no stable crossing is met.
+    pub fn fastest_stable_root(&mut self, speeds: SpeedRange) -> Option<Equilibrium> {
+        let mut above: Option<(f64, f64)> = None;
+        for w in speeds.speeds_rad_s().into_iter().rev() {
+            let guess = self.cache.last().map(|(_, s)| s.clone());
+            let trim = self.trimmer.trim_from(w, guess.as_deref()).ok()?;
+            let q = trim.averages.net_torque_nm;
+            self.remember(trim);
+            if let Some((w_hi, q_hi)) = above {
+                // The same test as the whole scan's: a zero or a sign change.
+                if q == 0.0 || q.signum() != q_hi.signum() {
+                    match self.refine(w, w_hi).ok()? {
+                        Some(e) if matches!(e.crossing, Crossing::Jump { .. }) => return None,
+                        Some(e) if e.stability == Stability::Stable => return Some(e),
+                        _ => {}
+                    }
+                }
+            }
+            above = Some((w, q));
+        }
+        None
+    }
+
     /// d⟨Q⟩/dΩ at Ω by a central difference.
     fn slope(&mut self, omega: f64) -> Result<f64, TrimError> {
         let d = self.options.slope_step * omega;
@@ -601,12 +631,21 @@ fn interpolate(pts: &[(f64, f64)], x: f64) -> Option<f64> {
 /// Free autorotation trim: the stable equilibrium in `speeds` (a trim at
 /// each of its speeds, then refined). When several exist the fastest is
 /// returned (the one a spun-up rotor reaches).
+///
+/// The fast path ([`TorqueAnalysis::fastest_stable_root`], docs/theory.md
+/// §8.4) scans from the top speed down and refines only the first stable
+/// root it meets; where it cannot decide (a trim fails, or the crossing is
+/// a jump of ⟨Q⟩) the whole torque curve and all its equilibria are formed,
+/// as [`TorqueAnalysis::equilibria`] does, and the fastest stable one kept.
 pub fn autorotation_trim(
     model: &RotorModel,
     maneuver: &Maneuver,
     speeds: SpeedRange,
     options: EquilibriumOptions,
 ) -> Result<Equilibrium, EquilibriumError> {
+    if let Some(e) = TorqueAnalysis::new(model, maneuver, options).fastest_stable_root(speeds) {
+        return Ok(e);
+    }
     let mut analysis = TorqueAnalysis::new(model, maneuver, options);
     let curve = analysis.torque_curve(&speeds.speeds_rad_s());
     let equilibria = analysis.equilibria(&curve)?;
