@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use autorotor_core::model::units::rad_s_to_rpm;
+use autorotor_core::simulate::Settle;
 use clap::{ArgMatches, Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
 
 use crate::config::build::{build, WARN_STEPS};
@@ -582,8 +583,13 @@ fn human_summary(res: &config::Resolved, o: &run::Outcome, out: &Path) -> String
         .iter()
         .map(|e| e.value)
         .fold(f64::NEG_INFINITY, f64::max);
+    let settled = match s.settled {
+        Settle::None => "from the initial state as given".to_string(),
+        Settle::Revolutions(n) => format!("after {n} settling revolutions"),
+        Settle::Periodic { .. } => "from the periodic state at the initial rotor speed".to_string(),
+    };
     let mut text = format!(
-        "autorotor {}: {name}, {} blades, R = {} m; {} s after {} settling revolutions\n\
+        "autorotor {}: {name}, {} blades, R = {} m; {} s {settled}\n\
          \x20 rotor speed: {start} rpm at t = 0, min {} rpm at t = {} s, max {} rpm at t = {} s, \
          final {end} rpm\n\
          \x20 flapping: {}° to {}° (all blades){}\n",
@@ -591,7 +597,6 @@ fn human_summary(res: &config::Resolved, o: &run::Outcome, out: &Path) -> String
         res.rotor.blades,
         sig(res.rotor.radius_m, 4),
         csv_num(s.final_time_s),
-        res.numerics.settle_revs,
         rpm(s.rotor_speed_min.value),
         sig(s.rotor_speed_min.t_s, 4),
         rpm(s.rotor_speed_max.value),

@@ -632,13 +632,14 @@ fn dry_run_prints_the_resolved_config_and_warns_about_long_runs() {
     let long = write(
         tmp.path(),
         "long.toml",
-        &BASE.replace("duration_s = 0.05", "duration_s = 5000.0"),
+        // 1.1e7 steps of 4° at 380 rpm: above the warning's 1e7.
+        &BASE.replace("duration_s = 0.05", "duration_s = 20000.0"),
     );
     let o = autorotor(&["simulate", long.to_str().unwrap(), "--dry-run"]);
     assert_ok(&o);
     assert!(stderr(&o).contains("warning"), "{}", stderr(&o));
     let resolved: toml::Value = toml::from_str(&stdout(&o)).expect("dry run prints TOML");
-    assert_eq!(resolved["maneuver"]["duration_s"].as_float(), Some(5000.0));
+    assert_eq!(resolved["maneuver"]["duration_s"].as_float(), Some(20000.0));
     assert_eq!(resolved["rotor"]["blades"].as_integer(), Some(3));
     assert!(!tmp.path().join("out").exists());
 }

@@ -29,7 +29,10 @@ use autorotor_core::model::units::{rad_s_to_rpm, rad_to_deg, wrap_two_pi};
 use autorotor_core::rotor_system::coefficients::{wind_axes, RotorCoefficients, RotorState};
 use autorotor_core::rotor_system::{FlapStates, HubLoads, RotorModel, StateLayout, StateView};
 use autorotor_core::schedule::Schedule;
-use autorotor_core::simulate::{AzimuthCrossing, Extreme, Record, Recorder, Summary};
+use autorotor_core::simulate::{
+    AzimuthCrossing, Extreme, Record, Recorder, Settle, SettleKind, Summary,
+};
+use autorotor_core::Named;
 use serde::Serialize;
 
 use crate::format::csv_num;
@@ -529,6 +532,12 @@ struct SummaryJson<'a> {
     /// The run reached `maneuver.duration_s` (always true here; a stopped
     /// run's summary is [`incomplete_summary_json`]).
     complete: bool,
+    /// How the run was settled before t = 0: "none", "revolutions" or
+    /// "periodic" (docs/theory.md §8.1), and the revolutions run (0 unless
+    /// "revolutions", which a periodic settle falls back to where its trim
+    /// does not converge).
+    settle: &'static str,
+    settle_revolutions: usize,
     steps: usize,
     final_time_s: f64,
     history_rows: usize,
@@ -593,6 +602,15 @@ pub fn summary_json(s: &Summary, input: &SummaryInput) -> String {
         preset: input.preset,
         blades: input.blades,
         complete: true,
+        settle: match s.settled {
+            Settle::None => "none",
+            Settle::Revolutions(_) => SettleKind::Revolutions.name(),
+            Settle::Periodic { .. } => SettleKind::Periodic.name(),
+        },
+        settle_revolutions: match s.settled {
+            Settle::Revolutions(n) => n,
+            _ => 0,
+        },
         steps: s.steps,
         final_time_s: s.final_time_s,
         history_rows: input.history_rows,

@@ -21,6 +21,7 @@ use autorotor_core::inflow::InflowKind;
 use autorotor_core::model::rotor::{HubKind, Rotation};
 use autorotor_core::rotor_system::{FlapEquation, RotorSpeedEquation};
 use autorotor_core::schedule::Interpolation;
+use autorotor_core::simulate::SettleKind;
 use serde::de::DeserializeOwned;
 
 use crate::config::raw::{
@@ -291,7 +292,8 @@ settable_by_name!(
     RotorSpeedEquation,
     InflowKind,
     Kinematics,
-    Interpolation
+    Interpolation,
+    SettleKind
 );
 
 #[cfg(test)]

@@ -10,7 +10,7 @@ use autorotor_core::model::atmosphere::Atmosphere;
 use autorotor_core::model::presets;
 use autorotor_core::model::units::{deg_to_rad, rad_s_to_rpm, rpm_to_rad_s};
 use autorotor_core::rotor_system::{Maneuver, ModelOptions, RotorModel, StateLayout};
-use autorotor_core::simulate::{simulate, InitialConditions, NullRecorder, SimulationSpec};
+use autorotor_core::simulate::{simulate, InitialConditions, NullRecorder, Settle, SimulationSpec};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let preset = presets::find("prototype-30ft").ok_or("preset not found")?;
@@ -23,7 +23,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let maneuver = Maneuver::steady(deg_to_rad(4.0), 36.48, preset.collective_rad);
     let omega0 = rpm_to_rad_s(380.0);
     let mut spec = SimulationSpec::for_rotor_speed(40.0, omega0);
-    spec.settle_revs = 10;
+    spec.settle = Settle::Revolutions(10);
     let init = InitialConditions::uniform(model.blades(), omega0, deg_to_rad(3.0));
     let summary = simulate(&model, &maneuver, &init, &spec, &mut NullRecorder)?;
     println!(

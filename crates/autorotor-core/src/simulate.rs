@@ -5,15 +5,17 @@
 //! (no singularity at Ω = 0). The last step is shortened to end exactly at the
 //! requested duration.
 //!
-//! Optional **settling**: before t = 0 the rotor runs `settle_revs` revolutions
-//! at the initial rotor speed held fixed and the inputs frozen at their t = 0
-//! values, so the flapping and the inflow start from their periodic state.
+//! Optional **settling** ([`Settle`]): before t = 0 the flapping and the
+//! inflow are brought to their periodic state at the initial rotor speed held
+//! fixed and the inputs frozen at their t = 0 values, either by running
+//! revolutions or directly, as the periodic trim of docs/theory.md §8.3.
 
 use crate::inflow::{pitt_peters_harmonic_static, solve_glauert};
 use crate::model::units::wrap_two_pi;
 use crate::numerics::integrate::{OdeSystem, Rk4};
 use crate::numerics::roots::{brent, RootError};
 use crate::rotor_system::{Evaluation, InputSource, Inputs, RotorModel, RotorSystem, StateLayout};
+use crate::steady::trim::{TrimOptions, Trimmer};
 use std::f64::consts::PI;
 
 /// Step control and output options.
@@ -29,8 +31,8 @@ pub struct SimulationSpec {
     pub max_step_s: f64,
     /// Record every n-th step (the first and last are always recorded).
     pub output_every_steps: usize,
-    /// Revolutions at fixed Ω and frozen inputs before t = 0.
-    pub settle_revs: usize,
+    /// How the run is settled before t = 0.
+    pub settle: Settle,
     /// A run whose blade-tip speed |Ω|R exceeds this stops with
     /// [`SimulationError::Runaway`], m/s.
     pub max_tip_speed_m_s: f64,
@@ -50,7 +52,7 @@ impl SimulationSpec {
             min_rotor_speed_rad_s,
             max_step_s: step_rad / min_rotor_speed_rad_s,
             output_every_steps: 1,
-            settle_revs: 0,
+            settle: Settle::None,
             max_tip_speed_m_s: 1500.0,
             max_steps: 200_000_000,
         }
@@ -69,6 +71,40 @@ impl SimulationSpec {
         (self.step_rad / omega_rad_s.abs().max(self.min_rotor_speed_rad_s)).min(self.max_step_s)
     }
 }
+
+/// How a run is settled before t = 0, at the initial rotor speed held fixed
+/// and the inputs frozen at their t = 0 values (docs/theory.md §8.1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Settle {
+    /// Start from the initial state as given.
+    None,
+    /// Run this many revolutions (the flapping and the inflow decay towards
+    /// their periodic state).
+    Revolutions(usize),
+    /// Start from the periodic state itself: the periodic trim at the initial
+    /// rotor speed (§8.3), warm-started from the initial state, which is what
+    /// running revolutions converges to. Where that trim does not converge,
+    /// run `fallback_revs` revolutions instead.
+    Periodic {
+        /// Revolutions run where the periodic trim does not converge.
+        fallback_revs: usize,
+    },
+}
+
+/// The name-only side of [`Settle`], as a configuration writes it
+/// (`numerics.settle`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SettleKind {
+    /// [`Settle::Periodic`].
+    Periodic,
+    /// [`Settle::Revolutions`].
+    Revolutions,
+}
+
+crate::names::impl_named!(SettleKind {
+    Periodic => "periodic",
+    Revolutions => "revolutions",
+});
 
 /// Initial state.
 #[derive(Clone, Debug, PartialEq)]
@@ -260,6 +296,10 @@ pub struct Summary {
     pub final_state: Vec<f64>,
     /// State vector at t = 0, after settling.
     pub initial_state: Vec<f64>,
+    /// How the run was settled: [`Settle::None`], [`Settle::Revolutions`]
+    /// with the revolutions run (also where a periodic settle fell back to
+    /// them), or [`Settle::Periodic`] where the periodic trim gave the state.
+    pub settled: Settle,
 }
 
 /// Why a run failed.
@@ -494,6 +534,30 @@ fn consistent_induced_velocity(
         .map_err(|source| SimulationError::Inflow { t_s, source })
 }
 
+/// The periodic state at the initial rotor speed of `x` with the inputs of
+/// `source` frozen at t = 0 (docs/theory.md §8.3), at the run's azimuth step,
+/// warm-started from `x` (cold if that fails); `None` where no periodic trim
+/// converges (or the rotor is not turning).
+fn periodic_state(
+    model: &RotorModel,
+    source: &dyn InputSource,
+    spec: &SimulationSpec,
+    x: &[f64],
+) -> Option<Vec<f64>> {
+    let omega = x[StateLayout::OMEGA];
+    if !(omega.is_finite() && omega > 0.0) {
+        return None;
+    }
+    let options = TrimOptions {
+        step_rad: spec.step_rad,
+        ..TrimOptions::default()
+    };
+    let trim = Trimmer::driven_by(model, source, options)
+        .trim_from(omega, Some(x))
+        .ok()?;
+    Some(trim.state)
+}
+
 /// Run a simulation of `model` driven by `source` (a [`crate::rotor_system::Maneuver`],
 /// or any other [`InputSource`]), streaming records to `recorder`.
 pub fn simulate(
@@ -517,12 +581,30 @@ pub fn simulate(
     // Quasi-static inflow: thrust over the last 1/b rev (continues across settling).
     let mut window = ThrustWindow::new(window_len, sys.total_loads(0.0, &x).thrust_n);
     // Settling at fixed Ω with the inputs frozen at t = 0.
-    if spec.settle_revs > 0 {
+    // The azimuth to turn through at fixed Ω: whole revolutions, or, from
+    // the periodic state at ψ = 0, on to the initial azimuth.
+    let revolutions = |n: usize| n as f64 * 2.0 * PI;
+    let (settle_turn_rad, settled) = match spec.settle {
+        Settle::None => (0.0, Settle::None),
+        Settle::Revolutions(n) => (revolutions(n), Settle::Revolutions(n)),
+        Settle::Periodic { fallback_revs } => match periodic_state(model, source, spec, &x) {
+            Some(periodic) => {
+                let azimuth_rad = wrap_two_pi(x[StateLayout::PSI]);
+                x = periodic;
+                window = ThrustWindow::new(window_len, sys.total_loads(0.0, &x).thrust_n);
+                (azimuth_rad, spec.settle)
+            }
+            None => (
+                revolutions(fallback_revs),
+                Settle::Revolutions(fallback_revs),
+            ),
+        },
+    };
+    if settle_turn_rad > 0.0 {
         sys.hold_rotor_speed = true;
         sys.freeze_inputs_at_s = Some(0.0);
         let h = spec.time_step_s(x[StateLayout::OMEGA]);
-        let n = (spec.settle_revs as f64 * 2.0 * PI / (x[StateLayout::OMEGA].abs() * h).max(1e-300))
-            .round() as usize;
+        let n = (settle_turn_rad / (x[StateLayout::OMEGA].abs() * h).max(1e-300)).round() as usize;
         if n > spec.max_steps {
             return Err(SimulationError::StepLimit {
                 max_steps: spec.max_steps,
@@ -574,6 +656,7 @@ pub fn simulate(
         stop_contact: false,
         final_state: vec![],
         initial_state,
+        settled,
     };
     let mut prev = x.clone();
     let mut prev_dx = vec![0.0; x.len()];

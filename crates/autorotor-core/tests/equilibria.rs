@@ -158,7 +158,7 @@ fn trim_agrees_with_long_free_simulation() {
         )
         .unwrap();
         let mut spec = SimulationSpec::for_rotor_speed(45.0, eq.omega_rad_s * 1.02);
-        spec.settle_revs = 5;
+        spec.settle = Settle::Revolutions(5);
         let mut rec = Track::default();
         simulate(
             &model,
@@ -206,7 +206,7 @@ fn trim_agrees_with_long_free_simulation() {
 /// Ω after `duration` s of a release at `omega0` (flapping settled first).
 fn release(model: &RotorModel, man: &Maneuver, omega0: f64, duration: f64) -> f64 {
     let mut spec = SimulationSpec::for_rotor_speed(duration, omega0);
-    spec.settle_revs = 20;
+    spec.settle = Settle::Revolutions(20);
     let s = simulate(
         model,
         man,

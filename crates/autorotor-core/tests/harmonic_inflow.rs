@@ -9,7 +9,7 @@ use autorotor_core::inflow::{
 };
 use autorotor_core::model::units::{deg_to_rad, rad_s_to_rpm, rpm_to_rad_s};
 use autorotor_core::rotor_system::{Maneuver, ModelOptions, RotorSpeedEquation};
-use autorotor_core::simulate::{simulate, InitialConditions, NullRecorder, SimulationSpec};
+use autorotor_core::simulate::{simulate, InitialConditions, NullRecorder, Settle, SimulationSpec};
 use autorotor_core::steady::trim::{TrimOptions, Trimmer};
 use std::f64::consts::PI;
 
@@ -237,7 +237,7 @@ fn manoeuvre_with_harmonic_inflow() {
             ..Maneuver::steady(deg_to_rad(4.0), 36.48, deg_to_rad(6.0))
         };
         let mut spec = SimulationSpec::for_rotor_speed(4.0, om0);
-        spec.settle_revs = 10;
+        spec.settle = Settle::Revolutions(10);
         let s = simulate(
             &model,
             &man,

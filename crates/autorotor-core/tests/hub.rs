@@ -15,7 +15,9 @@ use autorotor_core::numerics::harmonics::flap_harmonics;
 use autorotor_core::numerics::integrate::{OdeSystem, Rk4};
 use autorotor_core::rotor_system::*;
 use autorotor_core::schedule::{Dip, Interpolation, Schedule};
-use autorotor_core::simulate::{simulate, InitialConditions, Record, Recorder, SimulationSpec};
+use autorotor_core::simulate::{
+    simulate, InitialConditions, Record, Recorder, Settle, SimulationSpec,
+};
 use autorotor_core::steady::trim::{TrimOptions, Trimmer};
 use proptest::prelude::*;
 use std::f64::consts::PI;
@@ -415,7 +417,7 @@ fn dip_run(model: &RotorModel) -> (Maneuver, Vec<Kept>) {
     });
     let om0 = rpm_to_rad_s(380.0);
     let mut spec = SimulationSpec::for_rotor_speed(1.2, om0);
-    spec.settle_revs = 10;
+    spec.settle = Settle::Revolutions(10);
     let init = InitialConditions::uniform(model.blades(), om0, deg_to_rad(4.0));
     let mut keep = Keep::default();
     simulate(model, &man, &init, &spec, &mut keep).expect("run");

@@ -10,7 +10,7 @@ use autorotor_core::rotor_system::{Maneuver, RotorModel, StateLayout};
 use autorotor_core::safety::{SafetyLimits, SafetyMetrics, SafetyMonitor, SafetyRules};
 use autorotor_core::schedule::{Dip, Schedule};
 use autorotor_core::simulate::{
-    simulate, Both, InitialConditions, Record, Recorder, SimulationSpec,
+    simulate, Both, InitialConditions, Record, Recorder, Settle, SimulationSpec,
 };
 use autorotor_core::steady::trim::{TrimOptions, Trimmer};
 use std::f64::consts::PI;
@@ -92,7 +92,7 @@ fn fly(
 ) -> (SafetyMetrics, Vec<[f64; 6]>) {
     let om0 = rpm_to_rad_s(RPM0);
     let mut spec = SimulationSpec::for_rotor_speed(duration_s, om0).with_step(deg_to_rad(step_deg));
-    spec.settle_revs = 10;
+    spec.settle = Settle::Revolutions(10);
     let init = InitialConditions::uniform(model.blades(), om0, deg_to_rad(4.0));
     let limits = SafetyLimits {
         aircraft_mass_kg: Some(mass_kg),

@@ -166,7 +166,7 @@ fn one_degree_step_is_converged() {
     let run = |step: f64| {
         let mut spec = SimulationSpec::for_rotor_speed(2.0 * std::f64::consts::PI / OMEGA, OMEGA)
             .with_step(deg_to_rad(step));
-        spec.settle_revs = 25;
+        spec.settle = Settle::Revolutions(25);
         let mut rec = BladeOne::default();
         simulate(
             &fixed,

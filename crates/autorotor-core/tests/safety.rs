@@ -10,7 +10,7 @@ use autorotor_core::rotor_system::{
 use autorotor_core::safety::{SafetyLimits, SafetyMetrics, SafetyMonitor, SafetyRules, StopKind};
 use autorotor_core::schedule::{Dip, Schedule};
 use autorotor_core::simulate::{
-    simulate, Both, InitialConditions, Record, Recorder, SimulationSpec,
+    simulate, Both, InitialConditions, Record, Recorder, Settle, SimulationSpec,
 };
 use autorotor_core::steady::trim::{TrimOptions, Trimmer};
 use std::f64::consts::PI;
@@ -54,7 +54,7 @@ fn run(
 ) -> (SafetyMetrics, Vec<Step>) {
     let om0 = rpm_to_rad_s(380.0);
     let mut spec = SimulationSpec::for_rotor_speed(duration_s, om0);
-    spec.settle_revs = 10;
+    spec.settle = Settle::Revolutions(10);
     let init = InitialConditions::uniform(model.blades(), om0, deg_to_rad(4.0));
     let mut steps = Steps::default();
     let mut monitor = SafetyMonitor::new(model, limits, &SafetyRules::default());

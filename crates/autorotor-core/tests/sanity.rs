@@ -42,7 +42,7 @@ fn val_paper_30ft_steady_autorotation() {
     let man = Maneuver::steady(deg_to_rad(4.0), V_30FT, deg_to_rad(6.0));
     let om0 = rpm_to_rad_s(380.0);
     let mut spec = SimulationSpec::for_rotor_speed(40.0, om0);
-    spec.settle_revs = 10;
+    spec.settle = Settle::Revolutions(10);
     let mut rec = Tail::default();
     let s = simulate(
         &model,
@@ -105,7 +105,7 @@ fn glauert_residual_at_steady_state() {
         }
         let sys = RotorSystem::new(&model, &man);
         let mut spec = SimulationSpec::for_rotor_speed(2.0 * std::f64::consts::PI / om, om);
-        spec.settle_revs = 40;
+        spec.settle = Settle::Revolutions(40);
         let mut rec = Tail::default();
         simulate(
             &model,
@@ -176,7 +176,7 @@ fn paper_manoeuvres_rpm(options: ModelOptions, want: [f64; 4]) {
     let init = InitialConditions::uniform(3, om0, 0.06);
     let run = |man: &Maneuver, duration: f64| {
         let mut spec = SimulationSpec::for_rotor_speed(duration, om0);
-        spec.settle_revs = 20;
+        spec.settle = Settle::Revolutions(20);
         simulate(&model, man, &init, &spec, &mut NullRecorder).unwrap()
     };
     let m1 = run(&dip(4.0, 1.0), 6.0);
@@ -221,7 +221,7 @@ fn reference_implementation_section_12_flap_harmonics() {
     let man = Maneuver::steady(deg_to_rad(4.0), V_30FT, deg_to_rad(6.0));
     let om = rpm_to_rad_s(376.0);
     let mut spec = SimulationSpec::for_rotor_speed(2.0 * std::f64::consts::PI / om, om);
-    spec.settle_revs = 30;
+    spec.settle = Settle::Revolutions(30);
     #[derive(Default)]
     struct Blade1(Vec<(f64, f64)>);
     impl Recorder for Blade1 {
@@ -267,7 +267,7 @@ fn simplified_equations_agree_in_manoeuvre_1() {
             ..ModelOptions::default()
         });
         let mut spec = SimulationSpec::for_rotor_speed(4.0, om0);
-        spec.settle_revs = 20;
+        spec.settle = Settle::Revolutions(20);
         rad_s_to_rpm(
             simulate(&model, &dip(4.0, 1.0), &init, &spec, &mut NullRecorder)
                 .unwrap()
@@ -308,7 +308,7 @@ fn regress_30ft_with_sandia_naca0015_tables() {
         let man = Maneuver::steady(deg_to_rad(4.0), V_30FT, deg_to_rad(6.0));
         let om0 = rpm_to_rad_s(380.0);
         let mut spec = SimulationSpec::for_rotor_speed(40.0, om0);
-        spec.settle_revs = 10;
+        spec.settle = Settle::Revolutions(10);
         let s = simulate(
             &model,
             &man,
@@ -345,7 +345,7 @@ fn reference_implementation_section_12_6ft_deceleration() {
         p.collective_rad,
     );
     let mut spec = SimulationSpec::for_rotor_speed(9.0, 76.0);
-    spec.settle_revs = 10;
+    spec.settle = Settle::Revolutions(10);
     let s = simulate(
         &model,
         &man,

@@ -16,7 +16,7 @@ use autorotor_core::pilot::{PilotGains, PilotSpec};
 use autorotor_core::rotor_system::{Maneuver, ModelOptions, RotorModel};
 use autorotor_core::safety::{SafetyLimits, SafetyRules};
 use autorotor_core::schedule::Schedule;
-use autorotor_core::simulate::{InitialConditions, SimulationSpec};
+use autorotor_core::simulate::{InitialConditions, Settle, SettleKind, SimulationSpec};
 use miette::NamedSource;
 
 use super::raw::PerBlade;
@@ -224,7 +224,13 @@ pub fn build(res: &Resolved, src: &ConfigSource) -> Result<RunSetup, ConfigError
         min_rotor_speed_rad_s: rpm_to_rad_s(n.min_rotor_speed_rpm),
         max_step_s: n.max_step_s,
         output_every_steps: n.output_every_steps,
-        settle_revs: n.settle_revs,
+        settle: match (n.settle_revs, n.settle) {
+            (0, _) => Settle::None,
+            (revs, SettleKind::Revolutions) => Settle::Revolutions(revs),
+            (revs, SettleKind::Periodic) => Settle::Periodic {
+                fallback_revs: revs,
+            },
+        },
         max_tip_speed_m_s: crate::config::resolve::TIP_SPEED_LIMIT_M_S,
         max_steps: MAX_STEPS as usize,
     };
@@ -291,8 +297,14 @@ pub fn safety_rules(res: &Resolved) -> SafetyRules {
 /// Steps of settling (as the core counts them) and of the run at Ω0.
 pub fn estimate_steps(spec: &SimulationSpec, omega0_rad_s: f64) -> StepEstimate {
     let h = spec.time_step_s(omega0_rad_s);
-    let settle_steps = if spec.settle_revs > 0 {
-        (spec.settle_revs as f64 * 2.0 * PI / (omega0_rad_s.abs() * h).max(1e-300)).round()
+    // A periodic settle is a trim (its revolutions run only where the trim
+    // does not converge): the revolutions bound its cost.
+    let settle_revs = match spec.settle {
+        Settle::None => 0,
+        Settle::Revolutions(n) | Settle::Periodic { fallback_revs: n } => n,
+    };
+    let settle_steps = if settle_revs > 0 {
+        (settle_revs as f64 * 2.0 * PI / (omega0_rad_s.abs() * h).max(1e-300)).round()
     } else {
         0.0
     };

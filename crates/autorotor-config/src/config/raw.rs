@@ -15,6 +15,7 @@ use autorotor_core::inflow::InflowKind;
 use autorotor_core::model::rotor::{HubKind, Rotation};
 use autorotor_core::rotor_system::{FlapEquation, RotorSpeedEquation};
 use autorotor_core::schedule::Interpolation;
+use autorotor_core::simulate::SettleKind;
 use autorotor_core::Named;
 use serde::de::{self, DeserializeSeed, EnumAccess, MapAccess, SeqAccess, VariantAccess, Visitor};
 use serde::{Deserialize, Deserializer};
@@ -199,6 +200,8 @@ pub struct RawNumerics {
     pub lift_points: Option<i64>,
     pub tip_points: Option<i64>,
     pub output_every_steps: Option<i64>,
+    #[serde(default, deserialize_with = "by_name")]
+    pub settle: Option<SettleKind>,
     pub settle_revs: Option<i64>,
 }
 

@@ -15,6 +15,7 @@ use autorotor_core::model::rotor::{FlapStops, Hub, HubKind, Rotation, Rotor, Tee
 use autorotor_core::model::units::{deg_to_rad, rad_to_deg};
 use autorotor_core::rotor_system::{FlapEquation, RotorSpeedEquation};
 use autorotor_core::schedule::Schedule;
+use autorotor_core::simulate::SettleKind;
 use autorotor_core::Named;
 
 use super::raw::PerBlade;
@@ -302,6 +303,7 @@ pub struct NumericsCfg {
     pub lift_points: usize,
     pub tip_points: usize,
     pub output_every_steps: usize,
+    pub settle: SettleKind,
     pub settle_revs: usize,
 }
 
@@ -636,6 +638,7 @@ impl Resolved {
         w.int("lift_points", n.lift_points);
         w.int("tip_points", n.tip_points);
         w.int("output_every_steps", n.output_every_steps);
+        w.string("settle", n.settle.name());
         w.int("settle_revs", n.settle_revs);
 
         let i = &self.initial;

@@ -179,13 +179,14 @@ pub const KEYS: &[KeyInfo] = &[
     k(at!(model.kinematics), "blade kinematics", "", "\"exact\" or \"small-angle\"", "\"exact\""),
     k(at!(model.yawed_flow), "profile drag on the whole relative wind, its radial (spanwise) component included (docs/theory.md §13)", "", "true or false", "true"),
     k(at!(model.gravity), "include gravity", "", "true or false", "true"),
-    k(at!(numerics.step_deg), "azimuth step Δψ per time step", "deg", "≥ 0.001° and ≤ 10°", "1"),
+    k(at!(numerics.step_deg), "azimuth step Δψ per time step", "deg", "≥ 0.001° and ≤ 10°", "4; 1 when a pilot flies maneuver.load_factor (docs/theory.md §8.7)"),
     k(at!(numerics.min_rotor_speed_rpm), "Ω_min in Δt = Δψ / max(|Ω|, Ω_min)", "rpm", "> 0", "a quarter of |Ω0|, at least 1 rad/s"),
     k(at!(numerics.max_step_s), "upper bound on the time step", "s", "> 0", "step_deg / min_rotor_speed"),
-    k(at!(numerics.lift_points), "Gauss points on [x_c, B]", "", "an integer 2 to 200", "24"),
-    k(at!(numerics.tip_points), "Gauss points on [B, 1]", "", "an integer 0 to 50", "6"),
-    k(at!(numerics.output_every_steps), "write every n-th step to history.csv", "", "an integer 1 to 1000000", "5"),
-    k(at!(numerics.settle_revs), "revolutions at fixed rotor speed and frozen inputs before t = 0", "", "an integer 0 to 10000", "20"),
+    k(at!(numerics.lift_points), "Gauss points on [x_c, B]", "", "an integer 2 to 200", "22"),
+    k(at!(numerics.tip_points), "Gauss points on [B, 1]", "", "an integer 0 to 50", "2"),
+    k(at!(numerics.output_every_steps), "write every n-th step to history.csv", "", "an integer 1 to 1000000", "the whole number of steps nearest to 5° of azimuth, at least 1 (5 at Δψ = 1°, 1 at 4°)"),
+    k(at!(numerics.settle), "how a time simulation starts from the periodic state at the initial rotor speed with the inputs frozen at t = 0: \"periodic\" (the periodic trim itself, docs/theory.md §8.1; numerics.settle_revs revolutions where it does not converge) or \"revolutions\" (run numerics.settle_revs revolutions)", "", "\"periodic\" or \"revolutions\"", "\"revolutions\" where numerics.settle_revs is given, else \"periodic\""),
+    k(at!(numerics.settle_revs), "revolutions at fixed rotor speed and frozen inputs before t = 0 (numerics.settle); 0: start from the initial state as given", "", "an integer 0 to 10000", "20"),
     k(at!(initial.rotor_speed_rpm), "initial rotor speed Ω0 (give this or initial.rotor_speed_rad_s)", "rpm", "finite, with tip speed |Ω0|·R ≤ 1500 m/s", "required (this or rotor_speed_rad_s)"),
     k(at!(initial.rotor_speed_rad_s), "initial rotor speed Ω0 (give this or initial.rotor_speed_rpm)", "rad/s", "finite, with tip speed |Ω0|·R ≤ 1500 m/s", "required (this or rotor_speed_rpm)"),
     k(at!(initial.azimuth_deg), "initial azimuth of blade 1 (0° downwind)", "deg", "−360° to 360°", "0"),
@@ -348,7 +349,9 @@ pub fn unseen_by_steady(path: &str) -> Option<&'static str> {
     match path {
         "maneuver.duration_s" => return Some("the steady analyses run no time history"),
         "numerics.output_every_steps" => return Some("it only thins the rows of a time history"),
-        "numerics.settle_revs" => return Some("it only settles a time simulation before t = 0"),
+        "numerics.settle_revs" | "numerics.settle" => {
+            return Some("it only settles a time simulation before t = 0")
+        }
         "maneuver.load_factor" => {
             return Some("a pilot flies the load factor only in a time simulation")
         }
@@ -499,6 +502,7 @@ mod tests {
             "airfoil.kind",
             "airfoil.name",
             "airfoil.surface",
+            "numerics.settle",
             "airfoil.files",
             "airfoil.files.path",
             "airfoil.files.re",
@@ -584,13 +588,17 @@ mod tests {
                 _ => quoted.concat(),
             }
         }
-        let cases: [(&str, &[&str]); 8] = [
+        let cases: [(&str, &[&str]); 9] = [
             (
                 "rotor.rotation",
                 autorotor_core::model::rotor::Rotation::NAMES,
             ),
             ("rotor.hub", autorotor_core::model::rotor::HubKind::NAMES),
             ("airfoil.surface", autorotor_core::airfoil::Surface::NAMES),
+            (
+                "numerics.settle",
+                autorotor_core::simulate::SettleKind::NAMES,
+            ),
             (
                 "model.flap_equation",
                 autorotor_core::rotor_system::FlapEquation::NAMES,

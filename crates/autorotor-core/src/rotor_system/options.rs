@@ -88,10 +88,14 @@ pub struct RotorModel {
 
 impl RotorModel {
     /// Default number of Gauss points on $[x_c, B]$ (lift and drag); the
-    /// default quadrature is 24 points there and 6 on $[B, 1]$.
-    pub const DEFAULT_LIFT_POINTS: usize = 24;
-    /// Default number of Gauss points on $[B, 1]$ (drag only, outboard of the tip-loss station).
-    pub const DEFAULT_TIP_POINTS: usize = 6;
+    /// default quadrature is 22 points there and 2 on $[B, 1]$: 24
+    /// stations, three whole chunks of the vectorised loop, chosen by the
+    /// accuracy criterion of docs/theory.md §8.7.
+    pub const DEFAULT_LIFT_POINTS: usize = 22;
+    /// Default number of Gauss points on $[B, 1]$ (drag only, outboard of
+    /// the tip-loss station): the drag there is smooth, and 2 points give
+    /// the same results as 12 to the digits of §8.7's table.
+    pub const DEFAULT_TIP_POINTS: usize = 2;
 
     /// A model with the default quadrature ([`Self::DEFAULT_LIFT_POINTS`],
     /// [`Self::DEFAULT_TIP_POINTS`]).

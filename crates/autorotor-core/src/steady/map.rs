@@ -696,7 +696,7 @@ pub fn ramped_release_speed(
     step_rad: f64,
 ) -> Result<f64, TrimError> {
     use crate::schedule::{Interpolation, Schedule};
-    use crate::simulate::{simulate, InitialConditions, NullRecorder, SimulationSpec};
+    use crate::simulate::{simulate, InitialConditions, NullRecorder, Settle, SimulationSpec};
     if ramp_s <= 0.0 {
         return Ok(omega0_rad_s);
     }
@@ -713,7 +713,7 @@ pub fn ramped_release_speed(
         fixed_pivot: true,
     };
     let mut spec = SimulationSpec::for_rotor_speed(ramp_s, omega0_rad_s).with_step(step_rad);
-    spec.settle_revs = 10;
+    spec.settle = Settle::Revolutions(10);
     let init = InitialConditions::uniform(model.blades(), omega0_rad_s, 0.0);
     let summary = simulate(model, &ramp, &init, &spec, &mut NullRecorder)
         .map_err(|e| TrimError::Initial(format!("tunnel ramp: {e}")))?;

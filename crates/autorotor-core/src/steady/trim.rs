@@ -30,7 +30,7 @@ use crate::inflow::UniformInflow;
 use crate::numerics::harmonics::{flap_harmonics, FlapHarmonics};
 use crate::numerics::integrate::{OdeSystem, Rk4};
 use crate::rotor_system::coefficients::{wind_axes, RotorCoefficients, RotorState};
-use crate::rotor_system::{Maneuver, RotorModel, RotorSystem, StateLayout};
+use crate::rotor_system::{InputSource, Maneuver, RotorModel, RotorSystem, StateLayout};
 use crate::simulate::initial_state;
 use crate::simulate::InitialConditions;
 use std::f64::consts::PI;
@@ -240,7 +240,18 @@ pub struct Chord {
 impl<'a> Trimmer<'a> {
     /// A trimmer for `maneuver`'s inputs at t = 0 (held constant).
     pub fn new(model: &'a RotorModel, maneuver: &'a Maneuver, options: TrimOptions) -> Self {
-        let mut sys = RotorSystem::new(model, maneuver);
+        Trimmer::driven_by(model, maneuver, options)
+    }
+
+    /// A trimmer for the inputs of any source at t = 0 (held constant): a
+    /// simulation settles to the periodic state of its own source this way
+    /// ([`crate::simulate::Settle::Periodic`]).
+    pub fn driven_by(
+        model: &'a RotorModel,
+        source: &'a dyn InputSource,
+        options: TrimOptions,
+    ) -> Self {
+        let mut sys = RotorSystem::new(model, source);
         sys.hold_rotor_speed = true;
         sys.freeze_inputs_at_s = Some(0.0);
         let b = model.blades();

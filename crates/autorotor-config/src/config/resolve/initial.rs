@@ -3,7 +3,7 @@
 use autorotor_core::model::units::{deg_to_rad, rad_s_to_rpm, rpm_to_rad_s};
 use autorotor_core::rotor_system::RotorModel;
 use autorotor_core::schedule::{Dip, Schedule};
-use autorotor_core::simulate::SimulationSpec;
+use autorotor_core::simulate::{SettleKind, SimulationSpec};
 
 use crate::config::raw::PerBlade;
 use crate::config::resolved::{InitialCfg, ManeuverCfg, NumericsCfg, RotorCfg, RotorSpeedCfg};
@@ -11,8 +11,9 @@ use crate::config::schema::describe;
 use crate::format::{csv_num, significant, user_units};
 
 use super::{
-    with_unit, Res, Resolver, ADVANCE_RATIO_LIMIT, DEFAULT_OUTPUT_EVERY_STEPS, DEFAULT_SETTLE_REVS,
-    DEFAULT_STEP_DEG, FLAP_RATE_LIMIT_PER_RAD, TIP_SPEED_LIMIT_M_S,
+    with_unit, Res, Resolver, ADVANCE_RATIO_LIMIT, DEFAULT_OUTPUT_SPACING_DEG,
+    DEFAULT_PILOT_STEP_DEG, DEFAULT_SETTLE_REVS, DEFAULT_STEP_DEG, FLAP_RATE_LIMIT_PER_RAD,
+    TIP_SPEED_LIMIT_M_S,
 };
 
 /// The highest value a schedule takes (tables interpolate monotonically
@@ -194,7 +195,11 @@ impl Resolver<'_> {
         initial: &InitialCfg,
     ) -> Res<NumericsCfg> {
         let n = &self.raw.numerics;
-        let step_deg = n.step_deg.unwrap_or(DEFAULT_STEP_DEG);
+        let default_step_deg = match maneuver.pilot {
+            Some(_) => DEFAULT_PILOT_STEP_DEG,
+            None => DEFAULT_STEP_DEG,
+        };
+        let step_deg = n.step_deg.unwrap_or(default_step_deg);
         self.check(
             "numerics.step_deg",
             step_deg,
@@ -226,12 +231,19 @@ impl Resolver<'_> {
         };
         let output_every_steps = match n.output_every_steps {
             Some(v) => self.integer("numerics.output_every_steps", v, 1, 1_000_000)?,
-            None => DEFAULT_OUTPUT_EVERY_STEPS,
+            // Rows every DEFAULT_OUTPUT_SPACING_DEG of azimuth, whatever the step.
+            None => ((DEFAULT_OUTPUT_SPACING_DEG / step_deg).round() as usize).max(1),
         };
         let settle_revs = match n.settle_revs {
             Some(v) => self.integer("numerics.settle_revs", v, 0, 10_000)?,
             None => DEFAULT_SETTLE_REVS,
         };
+        // Revolutions where the file counts them, else the periodic state.
+        let settle = n.settle.unwrap_or(if n.settle_revs.is_some() {
+            SettleKind::Revolutions
+        } else {
+            SettleKind::Periodic
+        });
         if settle_revs > 0 && omega0 == 0.0 {
             return Err(self
                 .invalid(
@@ -252,6 +264,7 @@ impl Resolver<'_> {
             lift_points,
             tip_points,
             output_every_steps,
+            settle,
             settle_revs,
         })
     }

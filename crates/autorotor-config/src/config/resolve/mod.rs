@@ -81,10 +81,19 @@ pub mod limits {
     }
 }
 
-/// Default azimuth step, degrees.
-const DEFAULT_STEP_DEG: f64 = 1.0;
-/// Default output decimation.
-const DEFAULT_OUTPUT_EVERY_STEPS: usize = 5;
+/// Default azimuth step, degrees, of a run whose inputs are prescribed (and
+/// of the steady analyses): the cheapest step that keeps a manoeuvre's
+/// minimum rpm within 0.01 rpm and its flap angles within 0.01° of the
+/// converged reference (docs/theory.md §8.7).
+const DEFAULT_STEP_DEG: f64 = 4.0;
+/// Default azimuth step, degrees, when a pilot flies the load factor: the
+/// sampled pilot acts once per step and converges only to first order in
+/// Δψ, so it needs the finer step for the same accuracy (§8.7).
+const DEFAULT_PILOT_STEP_DEG: f64 = 1.0;
+/// Default azimuth spacing of the rows of history.csv, degrees: the default
+/// `numerics.output_every_steps` is the whole number of steps nearest to
+/// it (at least 1).
+const DEFAULT_OUTPUT_SPACING_DEG: f64 = 5.0;
 /// Default settling revolutions.
 const DEFAULT_SETTLE_REVS: usize = 20;
 /// Default tip-loss factor (the paper's B for all rotors).
