@@ -22,7 +22,7 @@ use crate::config::Resolved;
 use crate::error::AppError;
 use crate::files::{self, Outputs};
 use crate::format::significant;
-use crate::plot::{self, Axis, Figure, Guide, LineStyle, Marker, Panel, Series};
+use crate::plot::{self, Axis, Guide, LineStyle, Marker, Panel, Series};
 
 /// Most points of a series drawn with a marker at each (about 1400 px
 /// wide: 30 px apart); a longer series is a plain line.
@@ -141,7 +141,11 @@ pub fn file_names(stem: &str) -> [String; 2] {
 
 /// Save `fig` as `dir/STEM.png` and `dir/STEM.svg` (each written whole);
 /// returns their paths.
-pub fn save_both(fig: &Figure, dir: &Path, stem: &str) -> Result<Vec<PathBuf>, AppError> {
+pub fn save_both(
+    fig: &impl plot::Drawing,
+    dir: &Path,
+    stem: &str,
+) -> Result<Vec<PathBuf>, AppError> {
     files::ensure_dir(dir)?;
     file_names(stem)
         .iter()
@@ -153,7 +157,7 @@ pub fn save_both(fig: &Figure, dir: &Path, stem: &str) -> Result<Vec<PathBuf>, A
 /// (a simulation run's files, [`Outputs`]).
 pub fn save_both_into(
     outputs: &mut Outputs,
-    fig: &Figure,
+    fig: &impl plot::Drawing,
     dir: &Path,
     stem: &str,
 ) -> Result<Vec<PathBuf>, AppError> {

@@ -14,8 +14,13 @@
 //! Output is deterministic: the same figure gives byte-identical files (the
 //! PNG holds no time stamp, the SVG no ids). Files are written whole, to a
 //! temporary name first.
+//!
+//! [`heat`] draws maps the same way ([`heat::HeatFigure`]: a filled cell per
+//! point of a 2-D grid, lines along cell edges, a colour bar); [`save`] and
+//! [`render_staged`] take either ([`Drawing`]).
 
 pub mod font;
+pub mod heat;
 pub mod ticks;
 
 use std::path::{Path, PathBuf};
@@ -236,9 +241,37 @@ const SAMPLE_LINE_PX: f64 = 44.0;
 /// (anti-aliased) lines and text.
 const SUPERSAMPLE: u32 = 2;
 
+/// What [`save`] and [`render_staged`] draw: a [`Figure`] of stacked line
+/// charts, or a [`heat::HeatFigure`] of maps.
+pub trait Drawing {
+    /// Width and height, pixels.
+    fn size_px(&self) -> (u32, u32);
+    /// Draw onto `root` at `scale` (1 for SVG, [`SUPERSAMPLE`] for PNG).
+    fn draw_on<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        scale: f64,
+    ) -> Result<(), String>;
+}
+
+impl Drawing for Figure {
+    fn size_px(&self) -> (u32, u32) {
+        self.size_px
+            .unwrap_or((1400, 130 + 420 * self.panels.len().max(1) as u32))
+    }
+
+    fn draw_on<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        scale: f64,
+    ) -> Result<(), String> {
+        draw(root, self, scale)
+    }
+}
+
 /// Render `fig` into `path` (`.png` or `.svg`, from the extension), replacing
 /// the file whole. Errors name the file.
-pub fn save(fig: &Figure, path: &Path) -> Result<PathBuf, AppError> {
+pub fn save(fig: &impl Drawing, path: &Path) -> Result<PathBuf, AppError> {
     if ImageFormat::from_path(path).is_none() {
         return Err(not_an_image(path));
     }
@@ -267,16 +300,14 @@ fn not_an_image(path: &Path) -> AppError {
 /// as part of a set of outputs ([`Outputs`](crate::files::Outputs)). `dir`
 /// must exist. Errors name the file.
 pub fn render_staged(
-    fig: &Figure,
+    fig: &impl Drawing,
     dir: &Path,
     name: &str,
 ) -> Result<crate::files::Staged, AppError> {
     let path = dir.join(name);
     let format = ImageFormat::from_path(&path).ok_or_else(|| not_an_image(&path))?;
     font::ensure_registered().map_err(AppError::Usage)?;
-    let (w, h) = fig
-        .size_px
-        .unwrap_or((1400, 130 + 420 * fig.panels.len().max(1) as u32));
+    let (w, h) = fig.size_px();
     let fail = |what: String| {
         AppError::io(
             format!("cannot draw {}", path.display()),
@@ -288,7 +319,7 @@ pub fn render_staged(
             let mut text = String::new();
             {
                 let root = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
-                draw(&root, fig, 1.0).map_err(fail)?;
+                fig.draw_on(&root, 1.0).map_err(fail)?;
                 root.present().map_err(|e| fail(e.to_string()))?;
             }
             text.push('\n');
@@ -307,7 +338,7 @@ pub fn render_staged(
             let mut big = vec![0u8; (w * s) as usize * (h * s) as usize * 3];
             {
                 let root = BitMapBackend::with_buffer(&mut big, (w * s, h * s)).into_drawing_area();
-                draw(&root, fig, f64::from(s)).map_err(fail)?;
+                fig.draw_on(&root, f64::from(s)).map_err(fail)?;
                 root.present().map_err(|e| fail(e.to_string()))?;
             }
             let small = downsample(&big, (w, h), s);
@@ -463,6 +494,33 @@ fn segments(points: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
     out
 }
 
+/// The title across the top of `root`; returns the area under it.
+fn draw_title<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    k: &Scale,
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let (w, _) = root.dim_in_pixel();
+    let title_h = k.upx(TITLE_AREA_PX);
+    let (top, body) = root.split_vertically(title_h);
+    // A title wider than the figure is set smaller until it fits.
+    let mut title_px = TITLE_PX;
+    let room = w.saturating_sub(k.upx(40.0));
+    while title_px > TICK_PX {
+        let (tw, _) = root.estimate_text_size(title, &k.text(title_px))?;
+        if tw + tw / 20 <= room {
+            break;
+        }
+        title_px -= 1.0;
+    }
+    top.draw(&Text::new(
+        title.to_string(),
+        ((w / 2) as i32, (title_h / 2) as i32 + k.px(6.0)),
+        k.text(title_px).pos(Pos::new(HPos::Center, VPos::Center)),
+    ))?;
+    Ok(body)
+}
+
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     fig: &Figure,
@@ -471,27 +529,7 @@ fn draw<DB: DrawingBackend>(
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     let k = Scale(scale);
     root.fill(&WHITE).map_err(e)?;
-    let (w, _) = root.dim_in_pixel();
-    let title_h = k.upx(TITLE_AREA_PX);
-    let (top, body) = root.split_vertically(title_h);
-    // A title wider than the figure is set smaller until it fits.
-    let mut title_px = TITLE_PX;
-    let room = w.saturating_sub(k.upx(40.0));
-    while title_px > TICK_PX {
-        let (tw, _) = root
-            .estimate_text_size(&fig.title, &k.text(title_px))
-            .map_err(e)?;
-        if tw + tw / 20 <= room {
-            break;
-        }
-        title_px -= 1.0;
-    }
-    top.draw(&Text::new(
-        fig.title.clone(),
-        ((w / 2) as i32, (title_h / 2) as i32 + k.px(6.0)),
-        k.text(title_px).pos(Pos::new(HPos::Center, VPos::Center)),
-    ))
-    .map_err(e)?;
+    let body = draw_title(root, &fig.title, &k).map_err(e)?;
 
     // The legend: a strip under the title, its entries flowing across the
     // figure's width (no column of white beside the panels).
