@@ -465,6 +465,10 @@ fn report_sweep_figure_draws_its_keys_and_merges_to_the_same_figure() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let svg = figure(&two, "sweep");
     assert!(
+        !two.join("envelope.svg").exists(),
+        "a steady sweep draws no map"
+    );
+    assert!(
         svg.contains("maneuver.collective_deg [deg]:"),
         "no legend heading"
     );
@@ -570,6 +574,10 @@ fn report_envelope_figure_draws_its_verdicts() {
     run(&a);
     run(&b);
     same_figure(&a, &b, "sweep");
+    assert!(
+        !a.join("envelope.svg").exists(),
+        "a 1-D envelope draws no map"
+    );
     let svg = figure(&a, "sweep");
     let csv = fs::read_to_string(a.join("sweep.csv")).unwrap();
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
@@ -596,4 +604,238 @@ fn report_envelope_figure_draws_its_verdicts() {
         .collect();
     let ticks = y_ticks(&svg);
     covers(&ticks[1], &rpm, "min rotor speed");
+}
+
+/// An SVG rectangle: its corner, size and fill.
+#[derive(Debug)]
+struct Rect {
+    x: i32,
+    y: i32,
+    w: i32,
+    h: i32,
+    fill: String,
+}
+
+/// The attribute `name` of an SVG tag.
+fn attr<'a>(tag: &'a str, name: &str) -> &'a str {
+    tag.split(&format!(" {name}=\""))
+        .nth(1)
+        .and_then(|s| s.split('"').next())
+        .unwrap_or_else(|| panic!("no {name} in {tag}"))
+}
+
+/// The SVG's `<rect>`s, in order.
+fn rects(svg: &str) -> Vec<Rect> {
+    svg.split("<rect ")
+        .skip(1)
+        .map(|t| {
+            let tag = &format!(" {}", &t[..t.find("/>").unwrap()]);
+            let n = |a: &str| attr(tag, a).parse::<i32>().unwrap();
+            Rect {
+                x: n("x"),
+                y: n("y"),
+                w: n("width"),
+                h: n("height"),
+                fill: attr(tag, "fill").to_string(),
+            }
+        })
+        .collect()
+}
+
+/// The SVG's `<polyline>`s: stroke width and points.
+fn polylines(svg: &str) -> Vec<(u32, Vec<(i32, i32)>)> {
+    svg.split("<polyline ")
+        .skip(1)
+        .map(|t| {
+            let tag = &format!(" {}", &t[..t.find("/>").unwrap()]);
+            let points = attr(tag, "points")
+                .split_whitespace()
+                .map(|p| {
+                    let (x, y) = p.split_once(',').unwrap();
+                    (x.parse().unwrap(), y.parse().unwrap())
+                })
+                .collect();
+            (attr(tag, "stroke-width").parse().unwrap(), points)
+        })
+        .collect()
+}
+
+fn hex((r, g, b): (u8, u8, u8)) -> String {
+    format!("#{r:02X}{g:02X}{b:02X}")
+}
+
+/// `envelope --plot` over two keys: envelope.png/svg, one cell per grid
+/// point in both maps, coloured by sweep.csv's margin (the diverging map at
+/// margin / largest |margin|) and by its verdict, tiling the grid (the
+/// first key across, the second up); a solid line along every cell edge
+/// between an unsafe point and another, dashes along every edge between a
+/// safe and a marginal one, and no other; each cell's margin written in
+/// it; a rerun draws the same bytes.
+#[test]
+fn report_envelope_map_colours_its_cells_by_the_margins_and_bounds_the_verdicts() {
+    let tmp = TempDir::new().unwrap();
+    // Limits at 345 rpm: the six runs have margins either side of it and
+    // all three verdicts.
+    let text = format!(
+        "{}\n[limits]\nmin_rotor_speed_rpm = 345.0\n",
+        piloted().replace("duration_s = 3.0", "duration_s = 2.0")
+    );
+    let config = write(tmp.path(), "pilot.toml", &text);
+    let run = |out: &Path| {
+        let o = autorotor(&[
+            "envelope",
+            path_str(&config),
+            "--values",
+            "maneuver.load_factor.dip.depth=0.2,0.6,1.0",
+            "--values",
+            "maneuver.load_factor.dip.hold_s=0.3,1.0",
+            "--out",
+            path_str(out),
+            "--plot",
+            "-q",
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    };
+    let (a, b) = (tmp.path().join("a"), tmp.path().join("b"));
+    run(&a);
+    run(&b);
+    same_figure(&a, &b, "envelope");
+    same_figure(&a, &b, "sweep");
+    let svg = figure(&a, "envelope");
+
+    let csv = fs::read_to_string(a.join("sweep.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 6);
+    let verdict: Vec<&str> = rows.iter().map(|r| r[col("verdict")]).collect();
+    let margin: Vec<f64> = rows
+        .iter()
+        .map(|r| r[col("min_rotor_speed_margin_rpm")].parse().unwrap())
+        .collect();
+    for v in ["safe", "marginal", "unsafe"] {
+        assert!(verdict.contains(&v), "no {v} point: {verdict:?}");
+    }
+    assert!(margin.iter().any(|m| *m < 0.0) && margin.iter().any(|m| *m > 0.0));
+    let scale = margin.iter().fold(0.0f64, |s, m| s.max(m.abs()));
+
+    // The cells: the large filled rectangles (not the background), the
+    // margin map's six, then the verdict map's, in grid order.
+    let cells: Vec<Rect> = rects(&svg)
+        .into_iter()
+        .filter(|r| r.w >= 40 && r.h >= 40 && r.fill != "none" && (r.x, r.y) != (0, 0))
+        .collect();
+    assert_eq!(cells.len(), 12, "{cells:?}");
+    let (m, v) = cells.split_at(6);
+    let verdict_rgb = |v: &str| match v {
+        "safe" => (0, 158, 115),
+        "marginal" => (230, 159, 0),
+        "unsafe" => (213, 94, 0),
+        other => panic!("verdict {other}"),
+    };
+    for k in 0..6 {
+        let expected = autorotor_report::plot::heat::diverging(margin[k] / scale);
+        assert_eq!(m[k].fill, hex(expected), "cell {k}, margin {}", margin[k]);
+        assert_eq!(v[k].fill, hex(verdict_rgb(verdict[k])), "cell {k}");
+        let (i, j) = (k / 2, k % 2);
+        if j == 1 {
+            assert_eq!(m[k].y + m[k].h, m[k - 1].y, "hold_s runs up: {k}");
+            assert_eq!(m[k].x, m[k - 1].x);
+        }
+        if i > 0 {
+            assert_eq!(m[k - 2].x + m[k - 2].w, m[k].x, "depth runs across: {k}");
+        }
+    }
+    let words: Vec<String> = texts(&svg).into_iter().map(|(_, t)| t).collect();
+    for (k, mg) in margin.iter().enumerate() {
+        let number = format!("{mg:+.1}").replace('-', "−");
+        assert!(words.contains(&number), "cell {k}: no {number}");
+    }
+    for t in [
+        "maneuver.load_factor.dip.depth [–]",
+        "maneuver.load_factor.dip.hold_s [s]",
+        "0.2",
+        "0.6",
+        "1.0",
+        "0.3",
+        "min rotor speed margin [rpm]",
+        "margin of the minimum rotor speed to its 345 rpm limit",
+        "unsafe region boundary",
+        "safe | marginal boundary",
+        "envelope map over maneuver.load_factor.dip.depth × maneuver.load_factor.dip.hold_s \
+         (6 runs: 1 safe, 3 marginal, 2 unsafe)",
+    ] {
+        assert!(words.iter().any(|w| w == t), "no text `{t}`");
+    }
+    assert!(!svg.contains("failed (no result)"));
+
+    // The boundaries: the shared edge of each pair of neighbours whose
+    // verdicts differ, in pixels (as a set of its two end points).
+    let mut solid = Vec::new();
+    let mut dashed = Vec::new();
+    let edge_of = |p: usize, q: usize| -> [(i32, i32); 2] {
+        if q == p + 1 {
+            // q above p.
+            [(m[p].x, m[p].y), (m[p].x + m[p].w, m[p].y)]
+        } else {
+            // q right of p.
+            [(m[q].x, m[q].y), (m[q].x, m[q].y + m[q].h)]
+        }
+    };
+    for p in 0..6 {
+        for q in [p + 1, p + 2] {
+            if q >= 6 || (q == p + 1 && p % 2 == 1) || verdict[p] == verdict[q] {
+                continue;
+            }
+            let edge = edge_of(p, q);
+            if verdict[p] == "unsafe" || verdict[q] == "unsafe" {
+                solid.push(edge);
+            } else {
+                dashed.push(edge);
+            }
+        }
+    }
+    assert!(!solid.is_empty() && !dashed.is_empty());
+    let top = m.iter().map(|c| c.y).min().unwrap();
+    let lines: Vec<(u32, Vec<(i32, i32)>)> = polylines(&svg)
+        .into_iter()
+        .filter(|(w, pts)| (*w == 4 || *w == 5) && pts.iter().all(|p| p.1 >= top))
+        .collect();
+    let solid_drawn: Vec<&Vec<(i32, i32)>> =
+        lines.iter().filter(|l| l.0 == 5).map(|l| &l.1).collect();
+    assert_eq!(
+        solid_drawn.len(),
+        solid.len(),
+        "{solid_drawn:?} vs {solid:?}"
+    );
+    for e in &solid {
+        assert!(
+            solid_drawn
+                .iter()
+                .any(|l| l.len() == 2 && l.contains(&e[0]) && l.contains(&e[1])),
+            "no solid line along {e:?}"
+        );
+    }
+    // Each dash lies on a safe | marginal edge, and each such edge has some.
+    let on = |p: (i32, i32), e: &[(i32, i32); 2]| {
+        let (lo, hi) = (e[0].min(e[1]), e[0].max(e[1]));
+        (lo.0..=hi.0).contains(&p.0) && (lo.1..=hi.1).contains(&p.1)
+    };
+    let dashes: Vec<&Vec<(i32, i32)>> = lines.iter().filter(|l| l.0 == 4).map(|l| &l.1).collect();
+    for d in &dashes {
+        assert!(
+            dashed.iter().any(|e| d.iter().all(|&p| on(p, e))),
+            "a dash off the safe | marginal edges: {d:?}"
+        );
+    }
+    for e in &dashed {
+        assert!(
+            dashes.iter().any(|d| d.iter().all(|&p| on(p, e))),
+            "no dashes along {e:?}"
+        );
+    }
 }

@@ -26,7 +26,11 @@ reached its duration, the verdict and the rule behind it, the minimum rotor spee
 margin to limits.min_rotor_speed_rpm, the final and lowest per-revolution rotor speed,
 the per-revolution load factor range, the lowest flap angle over the tail, the margin to
 the stops, the stop contacts, the recovery time, and why a run stopped) and
-sweep.config.toml.";
+sweep.config.toml. With --plot also sweep.png and sweep.svg (the verdict and the
+metrics against the keys) and, for a grid of two keys, envelope.png and envelope.svg:
+a map of the minimum rotor speed's margin to limits.min_rotor_speed_rpm (the minimum
+rotor speed without a limit), one cell per point, with the boundaries between the
+verdicts, beside a map of the verdicts and their rules.";
 
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "cli", derive(clap::Args))]

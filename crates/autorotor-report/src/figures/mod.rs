@@ -8,10 +8,14 @@
 //!   equilibria (`torque-curve --plot`).
 //! - [`sweep`]: the results of a 1-D or 2-D sweep against the swept keys
 //!   (`sweep --plot`, `merge --plot`).
+//! - [`envelope`]: the map of a 2-D envelope, the minimum rotor speed's
+//!   margin and the verdicts over the grid (`envelope --plot`, beside the
+//!   sweep figure).
 //!
 //! Each is saved as PNG and SVG ([`save_both`]), byte for byte the same for
 //! the same input.
 
+pub mod envelope;
 pub mod run;
 pub mod sweep;
 pub mod torque_curve;

@@ -17,7 +17,9 @@
 //! axis keep every number readable and put all quantities of the grid in
 //! one figure, where a heat map shows one quantity and reads only
 //! roughly. A failed point is a gap in its line. More than two keys
-//! cannot be drawn ([`check`]).
+//! cannot be drawn ([`check`]). A 2-D envelope also gets its map
+//! ([`super::envelope`]): there one quantity, the rotor-speed margin, and
+//! the verdict's regions are what the grid is for.
 
 use super::colour::{BLACK, BLUE, GREEN, ORANGE, PURPLE, SKY, VERMILLION};
 use super::{fitted, line, marked, series};

@@ -107,7 +107,8 @@ pub struct MergeArgs {
     /// Output directory (created if missing; existing output files are replaced).
     #[cfg_attr(feature = "cli", arg(long, short, value_name = "DIR"))]
     pub out: PathBuf,
-    /// Also draw the merged sweep: sweep.png and sweep.svg (as `sweep --plot`).
+    /// Also draw the merged sweep: sweep.png and sweep.svg, and envelope.png and
+    /// envelope.svg for an envelope of two keys (as `sweep --plot`, `envelope --plot`).
     #[cfg_attr(feature = "cli", arg(long))]
     pub plot: bool,
     /// Print nothing on success.

@@ -112,7 +112,9 @@ pub struct GridArgs {
     #[cfg_attr(feature = "cli", arg(long, short, value_name = "N", value_parser = clap::value_parser!(u16).range(1..=crate::sweep::MAX_JOBS as i64)))]
     pub jobs: Option<u16>,
     /// Also draw the results against the swept keys: sweep.png and sweep.svg (a grid
-    /// of one or two keys; not with --shard: `merge --plot` draws the merged sweep).
+    /// of one or two keys; not with --shard: `merge --plot` draws the merged sweep);
+    /// an envelope of two keys also envelope.png and envelope.svg, the map of its
+    /// rotor-speed margin and verdicts.
     #[cfg_attr(feature = "cli", arg(long))]
     pub plot: bool,
     /// Print nothing on success (no progress bar, no summary line).
@@ -294,8 +296,10 @@ pub fn tables(
 }
 
 /// Write the files of a whole sweep; returns their paths. With `plot` also
-/// its figure, `sweep.png` and `sweep.svg` ([`crate::figures::sweep`]);
-/// without, a figure left by an earlier sweep is removed.
+/// its figure, `sweep.png` and `sweep.svg` ([`crate::figures::sweep`]),
+/// and for a 2-D envelope its map, `envelope.png` and `envelope.svg`
+/// ([`crate::figures::envelope`]); without, figures left by an earlier
+/// sweep are removed.
 pub fn write_outputs(
     out: &Path,
     analysis: Analysis,
@@ -311,15 +315,25 @@ pub fn write_outputs(
         files::write(out, SWEEP_JSON, &json)?,
         files::write(out, SWEEP_CONFIG, config_text)?,
     ];
+    let data = figures::sweep::SweepData {
+        analysis,
+        grid,
+        rows,
+    };
+    let map = plot && figures::envelope::applies(&data);
     if plot {
-        let fig = figures::sweep::figure(&figures::sweep::SweepData {
-            analysis,
-            grid,
-            rows,
-        });
+        let fig = figures::sweep::figure(&data);
         written.extend(figures::save_both(&fig, out, figures::sweep::STEM)?);
     } else {
         for name in figures::file_names(figures::sweep::STEM) {
+            files::remove_stale(out, &name)?;
+        }
+    }
+    if map {
+        let fig = figures::envelope::figure(&data);
+        written.extend(figures::save_both(&fig, out, figures::envelope::STEM)?);
+    } else {
+        for name in figures::file_names(figures::envelope::STEM) {
             files::remove_stale(out, &name)?;
         }
     }
