@@ -8,10 +8,14 @@
 //!   equilibria (`torque-curve --plot`).
 //! - [`sweep`]: the results of a 1-D or 2-D sweep against the swept keys
 //!   (`sweep --plot`, `merge --plot`).
+//! - [`envelope`]: the map of a 2-D envelope, the minimum rotor speed's
+//!   margin and the verdicts over the grid (`envelope --plot`, beside the
+//!   sweep figure).
 //!
 //! Each is saved as PNG and SVG ([`save_both`]), byte for byte the same for
 //! the same input.
 
+pub mod envelope;
 pub mod run;
 pub mod sweep;
 pub mod torque_curve;
@@ -22,7 +26,7 @@ use crate::config::Resolved;
 use crate::error::AppError;
 use crate::files::{self, Outputs};
 use crate::format::significant;
-use crate::plot::{self, Axis, Figure, Guide, LineStyle, Marker, Panel, Series};
+use crate::plot::{self, Axis, Guide, LineStyle, Marker, Panel, Series};
 
 /// Most points of a series drawn with a marker at each (about 1400 px
 /// wide: 30 px apart); a longer series is a plain line.
@@ -141,7 +145,11 @@ pub fn file_names(stem: &str) -> [String; 2] {
 
 /// Save `fig` as `dir/STEM.png` and `dir/STEM.svg` (each written whole);
 /// returns their paths.
-pub fn save_both(fig: &Figure, dir: &Path, stem: &str) -> Result<Vec<PathBuf>, AppError> {
+pub fn save_both(
+    fig: &impl plot::Drawing,
+    dir: &Path,
+    stem: &str,
+) -> Result<Vec<PathBuf>, AppError> {
     files::ensure_dir(dir)?;
     file_names(stem)
         .iter()
@@ -153,7 +161,7 @@ pub fn save_both(fig: &Figure, dir: &Path, stem: &str) -> Result<Vec<PathBuf>, A
 /// (a simulation run's files, [`Outputs`]).
 pub fn save_both_into(
     outputs: &mut Outputs,
-    fig: &Figure,
+    fig: &impl plot::Drawing,
     dir: &Path,
     stem: &str,
 ) -> Result<Vec<PathBuf>, AppError> {
