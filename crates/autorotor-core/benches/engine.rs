@@ -1,6 +1,7 @@
 //! Hot-path benchmarks (divan): one right-hand-side evaluation, one rotor
 //! revolution, and the 6 s Fig 14-like manoeuvre of the 30 ft rotor at
-//! Δψ = 1°. Run with `cargo bench -p autorotor-core`.
+//! Δψ = 1°, and the analyses at the configuration defaults (docs/theory.md
+//! §8.7). Run with `cargo bench -p autorotor-core`.
 
 use autorotor_core::aero::AeroModel;
 use autorotor_core::airfoil::{AirfoilTable, ParametricAirfoil, PolarAtRe, Section};
@@ -305,5 +306,76 @@ fn pilot_pushover_6s(bencher: divan::Bencher) {
         )
         .unwrap();
         monitor.finish().rotor_speed_min.value
+    });
+}
+
+/// The azimuth step of the configuration defaults for a prescribed run and
+/// the steady analyses (docs/theory.md §8.7; the model's 22 + 2 stations are
+/// the core's default already).
+fn default_step_rad() -> f64 {
+    deg_to_rad(4.0)
+}
+
+/// One point of an envelope map at the configuration defaults: the 6 s
+/// Fig. 14-like pushover of the 30 ft rotor (Δψ = 4°, 22 + 2 stations),
+/// settled to its periodic state, judged by the safety monitor. A 30 × 30
+/// map is 900 of these.
+#[divan::bench(sample_count = 20)]
+fn envelope_point_6s_at_defaults(bencher: divan::Bencher) {
+    use autorotor_core::safety::{SafetyLimits, SafetyMonitor, SafetyRules};
+    use autorotor_core::simulate::Settle;
+    let m = model(Section::Parametric(ParametricAirfoil::default()));
+    let man = fig14();
+    let om0 = rpm_to_rad_s(380.0);
+    let init = InitialConditions::uniform(3, om0, 0.06);
+    let mut spec = SimulationSpec::for_rotor_speed(6.0, om0).with_step(default_step_rad());
+    spec.settle = Settle::Periodic { fallback_revs: 20 };
+    bencher.bench_local(|| {
+        let mut monitor = SafetyMonitor::new(&m, SafetyLimits::default(), &SafetyRules::default());
+        simulate(&m, &man, &init, &spec, &mut monitor).unwrap();
+        monitor.finish().rotor_speed_min.value
+    });
+}
+
+/// The free autorotation trim of examples/autorotation.toml at the
+/// configuration defaults: 21 scan speeds over 200–600 rpm, searched from the
+/// top down (docs/theory.md §8.4).
+#[divan::bench(sample_count = 20)]
+fn free_trim_at_defaults(bencher: divan::Bencher) {
+    use autorotor_core::steady::equilibria::{autorotation_trim, EquilibriumOptions};
+    let m = model(Section::Parametric(ParametricAirfoil::default()));
+    let man = Maneuver::steady(deg_to_rad(4.0), 36.48, deg_to_rad(6.0));
+    let mut options = EquilibriumOptions::default();
+    options.trim.step_rad = default_step_rad();
+    bencher.bench_local(|| {
+        autorotation_trim(
+            &m,
+            &man,
+            SpeedRange::from_rpm(200.0, 600.0, 21).unwrap(),
+            options,
+        )
+        .unwrap()
+        .omega_rad_s
+    });
+}
+
+/// `autorotor hump examples/autorotation.toml` at the configuration
+/// defaults: the torque curve over 21 speeds, every equilibrium refined and
+/// the jump near stall located on cold trims (docs/theory.md §8.4).
+#[divan::bench(sample_count = 10)]
+fn hump_at_defaults(bencher: divan::Bencher) {
+    use autorotor_core::steady::equilibria::{hump_speed, EquilibriumOptions, TorqueAnalysis};
+    let m = model(Section::Parametric(ParametricAirfoil::default()));
+    let man = Maneuver::steady(deg_to_rad(4.0), 36.48, deg_to_rad(6.0));
+    let mut options = EquilibriumOptions::default();
+    options.trim.step_rad = default_step_rad();
+    let speeds = SpeedRange::from_rpm(200.0, 600.0, 21)
+        .unwrap()
+        .speeds_rad_s();
+    bencher.bench_local(|| {
+        let mut a = TorqueAnalysis::new(&m, &man, options);
+        let curve = a.torque_curve(&speeds);
+        let eqs = a.equilibria(&curve).unwrap();
+        hump_speed(&eqs).map(|e| e.omega_rad_s)
     });
 }
