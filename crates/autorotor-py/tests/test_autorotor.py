@@ -7,6 +7,7 @@ binary is ``$AUTOROTOR_BIN`` or ``target/release/autorotor`` of the repository.
 from __future__ import annotations
 
 import json
+import math
 import os
 import sys
 import subprocess
@@ -334,7 +335,19 @@ def test_torque_curve_matches_the_cli_files_exactly(tmp_path):
     assert ours["autorotation_rpm"] == eq["rotor_speed_rpm"]
     assert ours["hump_speed_rpm"] is None
     assert ours["release"]["settles_at_rpm"] == eq["rotor_speed_rpm"]
-    assert eq["trim"] == autorotor.trim(s)["trim"]
+    # The free trim reaches the same root from the top of the range down
+    # (docs/theory.md §8.4), not through the whole curve: the same
+    # equilibrium to the root tolerance (1e-11 relative in rotor speed), the
+    # residuals (~1e-12) aside.
+    free = autorotor.trim(s)["trim"]
+    assert free.keys() == eq["trim"].keys()
+    for key, value in eq["trim"].items():
+        if key in ("net_torque_nm", "periodicity_residual_rad", "iterations"):
+            continue
+        if isinstance(value, float):
+            assert math.isclose(free[key], value, rel_tol=1e-9, abs_tol=1e-9), key
+        else:
+            assert free[key] == value, key
 
 
 def test_torque_curve_keeps_a_failed_trim_as_nan_with_its_error(tmp_path):
