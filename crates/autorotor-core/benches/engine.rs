@@ -87,13 +87,29 @@ fn state(m: &RotorModel) -> Vec<f64> {
     x
 }
 
-#[divan::bench(args = ["parametric", "table"])]
-fn rhs_evaluation(bencher: divan::Bencher, section: &str) {
+/// The model of a bench argument: "parametric" or "table" at the default
+/// quadrature (24 + 6 stations, padded to 32), or either with " 16" appended
+/// for 16 stations (12 + 4, two chunks of 8: the target size).
+fn model_named(arg: &str) -> RotorModel {
+    let (section, sixteen) = match arg.strip_suffix(" 16") {
+        Some(s) => (s, true),
+        None => (arg, false),
+    };
     let m = model(if section == "table" {
         table()
     } else {
         Section::Parametric(ParametricAirfoil::default())
     });
+    if sixteen {
+        m.with_quadrature(12, 4)
+    } else {
+        m
+    }
+}
+
+#[divan::bench(args = ["parametric", "table", "parametric 16", "table 16"])]
+fn rhs_evaluation(bencher: divan::Bencher, section: &str) {
+    let m = model_named(section);
     let man = fig14();
     let sys = RotorSystem::new(&m, &man);
     let x = state(&m);
@@ -101,13 +117,9 @@ fn rhs_evaluation(bencher: divan::Bencher, section: &str) {
     bencher.bench_local(|| sys.rhs(black_box(0.7), black_box(&x), &mut dx));
 }
 
-#[divan::bench(args = ["parametric", "table"])]
+#[divan::bench(args = ["parametric", "table", "parametric 16", "table 16"])]
 fn one_revolution(bencher: divan::Bencher, section: &str) {
-    let m = model(if section == "table" {
-        table()
-    } else {
-        Section::Parametric(ParametricAirfoil::default())
-    });
+    let m = model_named(section);
     let man = fig14();
     let sys = RotorSystem::new(&m, &man);
     let x0 = state(&m);
