@@ -274,6 +274,49 @@ impl BladeRoot {
     }
 }
 
+/// A blade's azimuth and flap state with the sines and cosines of ψ_n and
+/// β_n (docs/theory.md §3, §5): formed once per blade per evaluation and
+/// shared by the air loads, the flap equation and the rotor-speed equation,
+/// so that no trigonometric call is repeated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BladeAttitude {
+    /// $\sin\psi_n$.
+    pub sin_psi: f64,
+    /// $\cos\psi_n$.
+    pub cos_psi: f64,
+    /// Flap angle $\beta_n$, rad.
+    pub beta_rad: f64,
+    /// $\sin\beta_n$.
+    pub sin_beta: f64,
+    /// $\cos\beta_n$.
+    pub cos_beta: f64,
+    /// Flap rate $\dot\beta_n$, rad/s.
+    pub beta_dot_rad_s: f64,
+}
+
+impl BladeAttitude {
+    /// The attitude of a blade whose azimuth's sine and cosine are known.
+    #[inline]
+    pub fn new(sin_psi: f64, cos_psi: f64, beta_rad: f64, beta_dot_rad_s: f64) -> Self {
+        let (sin_beta, cos_beta) = beta_rad.sin_cos();
+        BladeAttitude {
+            sin_psi,
+            cos_psi,
+            beta_rad,
+            sin_beta,
+            cos_beta,
+            beta_dot_rad_s,
+        }
+    }
+
+    /// The attitude of a blade at azimuth `psi_rad`.
+    #[inline]
+    pub fn at(psi_rad: f64, beta_rad: f64, beta_dot_rad_s: f64) -> Self {
+        let (sin_psi, cos_psi) = psi_rad.sin_cos();
+        BladeAttitude::new(sin_psi, cos_psi, beta_rad, beta_dot_rad_s)
+    }
+}
+
 /// Integrate the section loads of one blade on its flapping hinge
 /// (docs/theory.md §5).
 #[allow(clippy::too_many_arguments)]
@@ -321,11 +364,38 @@ pub fn blade_loads_at(
     beta_rad: f64,
     beta_dot_rad_s: f64,
 ) -> BladeLoads {
+    blade_loads_of(
+        rotor,
+        stations,
+        aero,
+        kinematics,
+        yawed_flow,
+        flow,
+        root,
+        &BladeAttitude::at(psi_rad, beta_rad, beta_dot_rad_s),
+    )
+}
+
+/// [`blade_loads_at`] for a blade whose attitude (with its sines and
+/// cosines) is known: the form the equations of motion call.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn blade_loads_of(
+    rotor: &Rotor,
+    stations: &Stations,
+    aero: &AeroModel,
+    kinematics: Kinematics,
+    yawed_flow: bool,
+    flow: &BladeFlow,
+    root: &BladeRoot,
+    attitude: &BladeAttitude,
+) -> BladeLoads {
     let (sin_b, cos_b) = match kinematics {
-        Kinematics::Exact => beta_rad.sin_cos(),
-        Kinematics::SmallAngle => (beta_rad, 1.0),
+        Kinematics::Exact => (attitude.sin_beta, attitude.cos_beta),
+        Kinematics::SmallAngle => (attitude.beta_rad, 1.0),
     };
-    let (sin_p, cos_p) = psi_rad.sin_cos();
+    let (sin_p, cos_p) = (attitude.sin_psi, attitude.cos_psi);
+    let beta_dot_rad_s = attitude.beta_dot_rad_s;
     let e = root.offset_m;
     let l = root.height_m;
     let q = flow.shaft_rate_rad_s;

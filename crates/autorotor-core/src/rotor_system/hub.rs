@@ -23,7 +23,7 @@
 //! equations of motion does not.
 
 use super::{Inputs, RotorSystem, StateLayout};
-use crate::aero::BladeLoads;
+use crate::aero::{BladeAttitude, BladeLoads};
 use crate::model::rotor::Hub;
 use std::ops::{Add, Mul, Sub};
 
@@ -139,12 +139,8 @@ impl Mul<f64> for V3 {
 
 /// One blade's flap state and rates at an instant.
 pub(super) struct BladeMotion {
-    /// Azimuth ψ_n, rad.
-    pub psi_rad: f64,
-    /// Flap angle β, rad.
-    pub beta_rad: f64,
-    /// Flap rate β̇, rad/s.
-    pub beta_dot_rad_s: f64,
+    /// Azimuth ψ_n, flap angle β and flap rate β̇, with their sines and cosines.
+    pub attitude: BladeAttitude,
     /// Flap acceleration β̈ from the flap equation, rad/s².
     pub beta_ddot_rad_s2: f64,
 }
@@ -168,24 +164,19 @@ impl RotorSystem<'_> {
         let b = self.model.rotor.blades;
         let omega = x[StateLayout::OMEGA];
         let omega_dot = self.rotor_acceleration(u, x, aero_torque_nm);
+        let psi = x[StateLayout::PSI].sin_cos();
         (0..b)
             .map(|n| {
-                let psi = self.blade_azimuth_rad(x[StateLayout::PSI], n);
-                let beta = x[StateLayout::FLAP0 + n];
-                let beta_dot = x[StateLayout::FLAP0 + b + n];
+                let attitude = self.articulated_attitude(psi, x, n);
                 let loads = &blades[n];
                 let motion = BladeMotion {
-                    psi_rad: psi,
-                    beta_rad: beta,
-                    beta_dot_rad_s: beta_dot,
                     beta_ddot_rad_s2: self.flap_acceleration(
                         u,
                         omega,
-                        psi,
-                        beta,
-                        beta_dot,
+                        &attitude,
                         loads.flap_moment_nm,
                     ),
+                    attitude,
                 };
                 self.hinge_load(u, omega, omega_dot, &motion, loads)
             })
@@ -205,9 +196,10 @@ impl RotorSystem<'_> {
         let (e, l) = (r.hinge_offset_m, r.pivot_distance_m);
         let (mass, s, ih) = (r.blade_mass_kg, self.s_beta_kg_m, r.flap_inertia_kg_m2);
         let (q, qd) = (u.shaft_rate_rad_s, u.shaft_accel_rad_s2);
-        let (sp, cp) = m.psi_rad.sin_cos();
-        let (sb, cb) = m.beta_rad.sin_cos();
-        let (bd, bdd) = (m.beta_dot_rad_s, m.beta_ddot_rad_s2);
+        let a = &m.attitude;
+        let (sp, cp) = (a.sin_psi, a.cos_psi);
+        let (sb, cb) = (a.sin_beta, a.cos_beta);
+        let (bd, bdd) = (a.beta_dot_rad_s, m.beta_ddot_rad_s2);
 
         // The blade's axes in shaft components (§2).
         let z = V3(0.0, 0.0, 1.0);
@@ -245,7 +237,7 @@ impl RotorSystem<'_> {
 
         let stop = r
             .flap_stops
-            .map_or(0.0, |st| st.moment_nm(m.beta_rad, m.beta_dot_rad_s));
+            .map_or(0.0, |st| st.moment_nm(a.beta_rad, a.beta_dot_rad_s));
         // n̂·∫ϱ b̂×(F + m f − m a) dϱ, with n̂·(b̂×v) = v·ê_ψ.
         let lag = loads.lag_moment_nm + s * f.dot(ep) - (root_accel * s + span_ddot * ih).dot(ep);
         let moment = er.cross(force) * e + ep * stop + normal * lag;

@@ -53,7 +53,7 @@ pub use inputs::{InputSource, Inputs, Maneuver};
 pub use options::{FlapEquation, ModelOptions, RotorModel, RotorSpeedEquation};
 pub use state::{FlapStates, StateLayout, StateView};
 
-use crate::aero::{blade_loads, BladeFlow, BladeLoads};
+use crate::aero::{blade_loads_of, BladeAttitude, BladeFlow, BladeLoads, BladeRoot};
 use crate::inflow::{
     drees_coefficients, pitt_peters_harmonic_rates, pitt_peters_rate, DiskFlow, InflowForcing,
     InflowModel,
@@ -124,6 +124,11 @@ pub struct RotorSystem<'a> {
     /// Precomputed constants.
     s_beta_kg_m: f64,
     blade_spacing_rad: f64,
+    /// $(\sin, \cos)$ of each blade's azimuth offset $2\pi n/b$, so that
+    /// one sincos of ψ gives every $\psi_n$ by angle addition.
+    blade_offsets: Vec<(f64, f64)>,
+    /// A blade's polar inertia about the shaft at β = 0, $J(0)$, kg·m².
+    blade_polar_inertia_kg_m2: f64,
 }
 
 impl<'a> RotorSystem<'a> {
@@ -136,6 +141,10 @@ impl<'a> RotorSystem<'a> {
             freeze_inputs_at_s: None,
             s_beta_kg_m: model.rotor.first_moment_kg_m(),
             blade_spacing_rad: 2.0 * PI / model.rotor.blades as f64,
+            blade_offsets: (0..model.rotor.blades)
+                .map(|n| (2.0 * PI / model.rotor.blades as f64 * n as f64).sin_cos())
+                .collect(),
+            blade_polar_inertia_kg_m2: model.rotor.blade_polar_inertia_kg_m2(0.0),
         }
     }
 
@@ -149,6 +158,32 @@ impl<'a> RotorSystem<'a> {
     #[inline]
     pub fn blade_azimuth_rad(&self, psi_rad: f64, n: usize) -> f64 {
         psi_rad + self.blade_spacing_rad * n as f64
+    }
+
+    /// $(\sin\psi_n, \cos\psi_n)$ of blade n from $(\sin\psi, \cos\psi)$ of
+    /// the reference azimuth, by angle addition with the offset $2\pi n/b$.
+    #[inline]
+    pub(crate) fn blade_azimuth_sin_cos(
+        &self,
+        (sin_psi, cos_psi): (f64, f64),
+        n: usize,
+    ) -> (f64, f64) {
+        let (s, c) = self.blade_offsets[n];
+        (sin_psi * c + cos_psi * s, cos_psi * c - sin_psi * s)
+    }
+
+    /// Articulated blade n's attitude at state x, with $(\sin\psi, \cos\psi)$
+    /// of the reference azimuth given.
+    #[inline]
+    fn articulated_attitude(&self, psi_sin_cos: (f64, f64), x: &[f64], n: usize) -> BladeAttitude {
+        let b = self.model.rotor.blades;
+        let (sin_psi, cos_psi) = self.blade_azimuth_sin_cos(psi_sin_cos, n);
+        BladeAttitude::new(
+            sin_psi,
+            cos_psi,
+            x[StateLayout::FLAP0 + n],
+            x[StateLayout::FLAP0 + b + n],
+        )
     }
 
     /// Disk flow for the momentum theory (§6).
@@ -192,34 +227,52 @@ impl<'a> RotorSystem<'a> {
         induced_harmonics(self.model, u, x)
     }
 
-    /// Loads on blade n (0-based) at (t, x).
+    /// Air loads on an articulated blade of attitude `a`.
     #[inline]
-    fn blade(&self, u: &Inputs, x: &[f64], n: usize) -> BladeLoads {
+    fn articulated_blade_loads(&self, flow: &BladeFlow, a: &BladeAttitude) -> BladeLoads {
         let m = self.model;
-        let b = m.rotor.blades;
-        let flow = self.blade_flow(u, x);
-        if let Hub::Teetering(t) = &m.rotor.hub {
-            return self.pair_blade_loads(&flow, &self.pair_blade(t, x, n));
-        }
-        blade_loads(
+        blade_loads_of(
             &m.rotor,
             &m.stations,
             &m.aero,
             m.options.kinematics,
             m.options.yawed_flow,
-            &flow,
-            self.blade_azimuth_rad(x[StateLayout::PSI], n),
-            x[StateLayout::FLAP0 + n],
-            x[StateLayout::FLAP0 + b + n],
+            flow,
+            &BladeRoot::hinge(&m.rotor),
+            a,
+        )
+    }
+
+    /// Loads on blade n (0-based) at (t, x), with its $(\sin\psi_n, \cos\psi_n)$.
+    #[inline]
+    fn blade(
+        &self,
+        flow: &BladeFlow,
+        psi_sin_cos: (f64, f64),
+        x: &[f64],
+        n: usize,
+    ) -> (BladeLoads, (f64, f64)) {
+        let m = self.model;
+        if let Hub::Teetering(t) = &m.rotor.hub {
+            let pb = self.pair_blade(t, psi_sin_cos, x, n);
+            let a = &pb.attitude;
+            return (self.pair_blade_loads(flow, &pb), (a.sin_psi, a.cos_psi));
+        }
+        let a = self.articulated_attitude(psi_sin_cos, x, n);
+        (
+            self.articulated_blade_loads(flow, &a),
+            (a.sin_psi, a.cos_psi),
         )
     }
 
     /// Rotor loads summed over the blades at (t, x), without allocating.
     pub fn total_loads(&self, t_s: f64, x: &[f64]) -> BladeLoads {
         let u = self.inputs(t_s);
+        let flow = self.blade_flow(&u, x);
+        let psi = x[StateLayout::PSI].sin_cos();
         let mut total = BladeLoads::default();
         for n in 0..self.model.rotor.blades {
-            total.add(&self.blade(&u, x, n));
+            total.add(&self.blade(&flow, psi, x, n).0);
         }
         total
     }
@@ -228,10 +281,11 @@ impl<'a> RotorSystem<'a> {
     /// harmonic inflow model.
     pub fn inflow_forcing(&self, t_s: f64, x: &[f64]) -> InflowForcing {
         let u = self.inputs(t_s);
+        let flow = self.blade_flow(&u, x);
+        let psi = x[StateLayout::PSI].sin_cos();
         let mut f = InflowForcing::default();
         for n in 0..self.model.rotor.blades {
-            let loads = self.blade(&u, x, n);
-            let (sp, cp) = self.blade_azimuth_rad(x[StateLayout::PSI], n).sin_cos();
+            let (loads, (sp, cp)) = self.blade(&flow, psi, x, n);
             f.thrust_n += loads.thrust_n;
             f.moment_sin_nm += loads.thrust_moment_nm * sp;
             f.moment_cos_nm += loads.thrust_moment_nm * cp;
@@ -245,8 +299,10 @@ impl<'a> RotorSystem<'a> {
     pub fn evaluate(&self, t_s: f64, x: &[f64]) -> Evaluation {
         let u = self.inputs(t_s);
         let v_i = self.induced_velocity(x);
+        let flow = self.blade_flow(&u, x);
+        let psi = x[StateLayout::PSI].sin_cos();
         let blades: Vec<BladeLoads> = (0..self.model.rotor.blades)
-            .map(|n| self.blade(&u, x, n))
+            .map(|n| self.blade(&flow, psi, x, n).0)
             .collect();
         let mut total = BladeLoads::default();
         for loads in &blades {
@@ -276,16 +332,13 @@ impl<'a> RotorSystem<'a> {
         }
     }
 
-    /// Flap acceleration of one blade from (F-full) or (F-simple).
+    /// Flap acceleration of a blade of attitude `a` from (F-full) or (F-simple).
     #[inline]
-    #[allow(clippy::too_many_arguments)]
     fn flap_acceleration(
         &self,
         u: &Inputs,
         omega: f64,
-        psi: f64,
-        beta: f64,
-        beta_dot: f64,
+        a: &BladeAttitude,
         aero_moment_nm: f64,
     ) -> f64 {
         let r = &self.model.rotor;
@@ -293,12 +346,15 @@ impl<'a> RotorSystem<'a> {
         let es = r.hinge_offset_m * self.s_beta_kg_m;
         let g = self.model.options.gravity_m_s2;
         let (q, qd) = (u.shaft_rate_rad_s, u.shaft_accel_rad_s2);
-        let stop = r.flap_stops.map_or(0.0, |s| s.moment_nm(beta, beta_dot));
-        let (sp, cp) = psi.sin_cos();
+        let beta = a.beta_rad;
+        let stop = r
+            .flap_stops
+            .map_or(0.0, |s| s.moment_nm(beta, a.beta_dot_rad_s));
+        let (sp, cp) = (a.sin_psi, a.cos_psi);
         let m_total = aero_moment_nm + stop;
         match self.model.options.flap_equation {
             FlapEquation::Full => {
-                let (sb, cb) = beta.sin_cos();
+                let (sb, cb) = (a.sin_beta, a.cos_beta);
                 let (sa, ca) = (u.sin_shaft_angle, u.cos_shaft_angle);
                 let k = ih * cb + es;
                 let specific_force =
@@ -319,12 +375,17 @@ impl<'a> RotorSystem<'a> {
         }
     }
 
+    /// Whether Ω is a free state: not held, and not fixed by the option.
+    #[inline]
+    fn rotor_speed_free(&self) -> bool {
+        !self.hold_rotor_speed
+            && self.model.options.rotor_speed_equation != RotorSpeedEquation::Fixed
+    }
+
     /// Rotor acceleration from (R-full) or (R-simple); 0 when Ω is held.
     #[inline]
     fn rotor_acceleration(&self, u: &Inputs, x: &[f64], aero_torque_nm: f64) -> f64 {
-        if self.hold_rotor_speed
-            || self.model.options.rotor_speed_equation == RotorSpeedEquation::Fixed
-        {
+        if !self.rotor_speed_free() {
             return 0.0;
         }
         let (torque, inertia) = self.rotor_torque_balance(u, x, aero_torque_nm);
@@ -346,7 +407,6 @@ impl<'a> RotorSystem<'a> {
         let s = self.s_beta_kg_m;
         let e = r.hinge_offset_m;
         let es = e * s;
-        let (q, qd) = (u.shaft_rate_rad_s, u.shaft_accel_rad_s2);
         if let Hub::Teetering(t) = &r.hub {
             if self.model.options.rotor_speed_equation == RotorSpeedEquation::Simple {
                 // Σβ_nβ̇_n = 2β_Tβ̇_T for the pair (e = 0).
@@ -364,27 +424,71 @@ impl<'a> RotorSystem<'a> {
             let torque = aero_torque_nm + 2.0 * omega * (ih + es) * coriolis + u.external_torque_nm;
             return (torque, r.polar_inertia_kg_m2);
         }
-        let g = self.model.options.gravity_m_s2;
-        let (sa, ca) = (u.sin_shaft_angle, u.cos_shaft_angle);
-        let along_disk = g * sa + u.airspeed_rate_m_s2 * ca;
-        let j0 = r.blade_polar_inertia_kg_m2(0.0);
-        let mb_e = r.blade_mass_kg * e;
-        let mut inertia = r.polar_inertia_kg_m2;
-        let mut torque = aero_torque_nm + u.external_torque_nm;
+        let psi = x[StateLayout::PSI].sin_cos();
+        let mut blades = BladeSpeedTerms::default();
         for n in 0..b {
-            let beta = x[StateLayout::FLAP0 + n];
-            let beta_dot = x[StateLayout::FLAP0 + b + n];
-            let (sp, cp) = self.blade_azimuth_rad(x[StateLayout::PSI], n).sin_cos();
-            let (sb, cb) = beta.sin_cos();
-            let j = r.blade_mass_kg * e * e + 2.0 * es * cb + ih * cb * cb;
-            inertia -= j0 - j;
-            let k = ih * cb + es;
-            torque += 2.0 * beta_dot * k * (omega * sb + q * sp * cb);
-            torque -= q * q * j * sp * cp;
-            torque += qd * sp * (ih * sb * cb + es * sb + r.pivot_distance_m * (s * cb + mb_e));
-            torque -= along_disk * sp * (mb_e + s * cb);
+            let a = self.articulated_attitude(psi, x, n);
+            blades.add(&self.blade_speed_terms(u, omega, &a));
         }
-        (torque, inertia)
+        self.full_torque_balance(u, aero_torque_nm, &blades)
+    }
+
+    /// One articulated blade's part of (R-full): its inertial and body-force
+    /// torque and its loss of polar inertia $J(0) - J(\beta_n)$.
+    #[inline]
+    fn blade_speed_terms(&self, u: &Inputs, omega: f64, a: &BladeAttitude) -> BladeSpeedTerms {
+        let r = &self.model.rotor;
+        let ih = r.flap_inertia_kg_m2;
+        let s = self.s_beta_kg_m;
+        let e = r.hinge_offset_m;
+        let es = e * s;
+        let mb_e = r.blade_mass_kg * e;
+        let (q, qd) = (u.shaft_rate_rad_s, u.shaft_accel_rad_s2);
+        let g = self.model.options.gravity_m_s2;
+        let along_disk = g * u.sin_shaft_angle + u.airspeed_rate_m_s2 * u.cos_shaft_angle;
+        let (sp, cp) = (a.sin_psi, a.cos_psi);
+        let (sb, cb) = (a.sin_beta, a.cos_beta);
+        let j = r.blade_mass_kg * e * e + 2.0 * es * cb + ih * cb * cb;
+        let k = ih * cb + es;
+        BladeSpeedTerms {
+            torque_nm: 2.0 * a.beta_dot_rad_s * k * (omega * sb + q * sp * cb)
+                - q * q * j * sp * cp
+                + qd * sp * (ih * sb * cb + es * sb + r.pivot_distance_m * (s * cb + mb_e))
+                - along_disk * sp * (mb_e + s * cb),
+            inertia_loss_kg_m2: self.blade_polar_inertia_kg_m2 - j,
+        }
+    }
+
+    /// (R-full) of the articulated rotor from the blades' summed terms:
+    /// (net torque N·m, effective inertia kg·m²).
+    #[inline]
+    fn full_torque_balance(
+        &self,
+        u: &Inputs,
+        aero_torque_nm: f64,
+        blades: &BladeSpeedTerms,
+    ) -> (f64, f64) {
+        (
+            aero_torque_nm + u.external_torque_nm + blades.torque_nm,
+            self.model.rotor.polar_inertia_kg_m2 - blades.inertia_loss_kg_m2,
+        )
+    }
+}
+
+/// The blades' parts of (R-full), summed over the blades.
+#[derive(Clone, Copy, Debug, Default)]
+struct BladeSpeedTerms {
+    /// Inertial and body-force torque, N·m.
+    torque_nm: f64,
+    /// Loss of polar inertia $J(0) - J(\beta_n)$, kg·m².
+    inertia_loss_kg_m2: f64,
+}
+
+impl BladeSpeedTerms {
+    #[inline]
+    fn add(&mut self, o: &BladeSpeedTerms) {
+        self.torque_nm += o.torque_nm;
+        self.inertia_loss_kg_m2 += o.inertia_loss_kg_m2;
     }
 }
 
@@ -464,35 +568,37 @@ impl RotorSystem<'_> {
         let m = self.model;
         let b = m.rotor.blades;
         let omega = x[StateLayout::OMEGA];
+        let psi = x[StateLayout::PSI].sin_cos();
+        let harmonic = m.options.inflow == InflowModel::PittPetersHarmonic;
+        // (R-full) sums over the blades: formed in this loop, from the same
+        // attitudes, when Ω is free.
+        let full_speed =
+            self.rotor_speed_free() && m.options.rotor_speed_equation == RotorSpeedEquation::Full;
+        let mut speed_terms = BladeSpeedTerms::default();
         let mut torque = 0.0;
         let mut forcing = InflowForcing::default();
         for n in 0..b {
-            let psi_n = self.blade_azimuth_rad(x[StateLayout::PSI], n);
-            let beta = x[StateLayout::FLAP0 + n];
-            let beta_dot = x[StateLayout::FLAP0 + b + n];
-            let loads = blade_loads(
-                &m.rotor,
-                &m.stations,
-                &m.aero,
-                m.options.kinematics,
-                m.options.yawed_flow,
-                flow,
-                psi_n,
-                beta,
-                beta_dot,
-            );
+            let a = self.articulated_attitude(psi, x, n);
+            let loads = self.articulated_blade_loads(flow, &a);
             torque += loads.torque_nm;
             forcing.thrust_n += loads.thrust_n;
-            if m.options.inflow == InflowModel::PittPetersHarmonic {
-                let (sp, cp) = psi_n.sin_cos();
-                forcing.moment_sin_nm += loads.thrust_moment_nm * sp;
-                forcing.moment_cos_nm += loads.thrust_moment_nm * cp;
+            if harmonic {
+                forcing.moment_sin_nm += loads.thrust_moment_nm * a.sin_psi;
+                forcing.moment_cos_nm += loads.thrust_moment_nm * a.cos_psi;
             }
-            dx[StateLayout::FLAP0 + n] = beta_dot;
+            if full_speed {
+                speed_terms.add(&self.blade_speed_terms(u, omega, &a));
+            }
+            dx[StateLayout::FLAP0 + n] = a.beta_dot_rad_s;
             dx[StateLayout::FLAP0 + b + n] =
-                self.flap_acceleration(u, omega, psi_n, beta, beta_dot, loads.flap_moment_nm);
+                self.flap_acceleration(u, omega, &a, loads.flap_moment_nm);
         }
-        dx[StateLayout::OMEGA] = self.rotor_acceleration(u, x, torque);
+        dx[StateLayout::OMEGA] = if full_speed {
+            let (net, inertia) = self.full_torque_balance(u, torque, &speed_terms);
+            net / inertia
+        } else {
+            self.rotor_acceleration(u, x, torque)
+        };
         (torque, forcing)
     }
 }

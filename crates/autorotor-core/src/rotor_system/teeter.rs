@@ -24,19 +24,16 @@
 
 use super::hub::V3;
 use super::{HingeLoads, Inputs, RotorSystem, StateLayout};
-use crate::aero::{blade_loads_at, BladeFlow, BladeLoads, BladeRoot};
+use crate::aero::{blade_loads_of, BladeAttitude, BladeFlow, BladeLoads, BladeRoot};
 use crate::inflow::{InflowForcing, InflowModel};
 use crate::model::rotor::Teeter;
 
 /// One blade of the pair at an instant.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct PairBlade {
-    /// Azimuth ψ_n, rad.
-    pub psi_rad: f64,
-    /// Flap angle $\beta_p + s_n\beta_T$, rad.
-    pub beta_rad: f64,
-    /// Flap rate $s_n\dot\beta_T$, rad/s.
-    pub beta_dot_rad_s: f64,
+    /// Azimuth ψ_n, flap angle $\beta_p + s_n\beta_T$ and flap rate
+    /// $s_n\dot\beta_T$, with their sines and cosines.
+    pub attitude: BladeAttitude,
     /// Where the root is and how it moves.
     pub root: BladeRoot,
     /// Pitch change from δ3, rad.
@@ -172,18 +169,24 @@ fn span(t: &Teeter, beam: &Beam, n: usize, m: Motion) -> Span {
 }
 
 impl RotorSystem<'_> {
-    /// Blade n (0-based) of the teetering pair at state x.
+    /// Blade n (0-based) of the teetering pair at state x, with
+    /// $(\sin\psi, \cos\psi)$ of the reference azimuth given.
     #[inline]
-    pub(super) fn pair_blade(&self, t: &Teeter, x: &[f64], n: usize) -> PairBlade {
+    pub(super) fn pair_blade(
+        &self,
+        t: &Teeter,
+        psi_sin_cos: (f64, f64),
+        x: &[f64],
+        n: usize,
+    ) -> PairBlade {
         let s = Teeter::sign(n);
         let (bt, btd) = (x[StateLayout::FLAP0], x[StateLayout::FLAP0 + 1]);
         let uu = t.undersling_m;
         let (st, ct) = bt.sin_cos();
         let (sp, cp) = t.precone_rad.sin_cos();
+        let (sin_psi, cos_psi) = self.blade_azimuth_sin_cos(psi_sin_cos, n);
         PairBlade {
-            psi_rad: self.blade_azimuth_rad(x[StateLayout::PSI], n),
-            beta_rad: t.flap_rad(n, bt),
-            beta_dot_rad_s: s * btd,
+            attitude: BladeAttitude::new(sin_psi, cos_psi, t.flap_rad(n, bt), s * btd),
             root: BladeRoot {
                 offset_m: s * uu * st,
                 height_m: self.model.rotor.pivot_distance_m - uu * ct,
@@ -202,7 +205,7 @@ impl RotorSystem<'_> {
         let m = self.model;
         let mut flow = *flow;
         flow.collective_rad += pb.pitch_offset_rad;
-        blade_loads_at(
+        blade_loads_of(
             &m.rotor,
             &m.stations,
             &m.aero,
@@ -210,9 +213,7 @@ impl RotorSystem<'_> {
             m.options.yawed_flow,
             &flow,
             &pb.root,
-            pb.psi_rad,
-            pb.beta_rad,
-            pb.beta_dot_rad_s,
+            &pb.attitude,
         )
     }
 
@@ -316,7 +317,8 @@ impl RotorSystem<'_> {
         flow: &BladeFlow,
         t: &Teeter,
     ) -> (f64, InflowForcing) {
-        let pb = [self.pair_blade(t, x, 0), self.pair_blade(t, x, 1)];
+        let psi = x[StateLayout::PSI].sin_cos();
+        let pb = [self.pair_blade(t, psi, x, 0), self.pair_blade(t, psi, x, 1)];
         let loads = [
             self.pair_blade_loads(flow, &pb[0]),
             self.pair_blade_loads(flow, &pb[1]),
@@ -327,9 +329,8 @@ impl RotorSystem<'_> {
             torque += l.torque_nm;
             forcing.thrust_n += l.thrust_n;
             if self.model.options.inflow == InflowModel::PittPetersHarmonic {
-                let (sp, cp) = b.psi_rad.sin_cos();
-                forcing.moment_sin_nm += l.thrust_moment_nm * sp;
-                forcing.moment_cos_nm += l.thrust_moment_nm * cp;
+                forcing.moment_sin_nm += l.thrust_moment_nm * b.attitude.sin_psi;
+                forcing.moment_cos_nm += l.thrust_moment_nm * b.attitude.cos_psi;
             }
         }
         dx[StateLayout::FLAP0] = x[StateLayout::FLAP0 + 1];
