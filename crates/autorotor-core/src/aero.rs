@@ -50,7 +50,7 @@
 //! is added; without the fix the mode stays the classic closed-form element
 //! (signed $U_T$, no radial flow), whatever the yawed-flow option.
 
-use crate::airfoil::{AngleOfAttack, Section};
+use crate::airfoil::{ChunkAngles, Section};
 use crate::model::rotor::Rotor;
 use crate::numerics::fastmath;
 use crate::numerics::quadrature::gauss_legendre_on;
@@ -91,32 +91,41 @@ pub(crate) const CHUNK: usize = 8;
 
 /// Radial stations of the blade-element integration: Gauss–Legendre on
 /// $[x_c, B]$ (lift and drag) and on $[B, 1]$ (drag only), docs/theory.md §8.
-/// Its arrays are padded to whole chunks for the vectorised loop, so they
-/// are the crate's own; [`Stations::radii_m`] gives the real stations.
+/// They are stored in whole chunks for the vectorised loop (the last one
+/// padded with weightless stations), so they are the crate's own;
+/// [`Stations::radii_m`] gives the real stations.
 #[derive(Clone, Debug)]
 pub struct Stations {
+    /// The stations, [`CHUNK`] at a time.
+    pub(crate) chunks: Vec<StationChunk>,
+}
+
+/// [`CHUNK`] stations, one fixed-size array per quantity: the loops over a
+/// chunk need no bounds checks and vectorise.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct StationChunk {
     /// Distance from the hinge $\varrho = R(x-\xi)$, m.
-    pub(crate) rho_m: Vec<f64>,
-    /// Quadrature weight in $d\varrho$, m.
-    pub(crate) weight_m: Vec<f64>,
+    pub(crate) rho_m: [f64; CHUNK],
+    /// Quadrature weight in $d\varrho$, m (0 for padding).
+    pub(crate) weight_m: [f64; CHUNK],
     /// 1 where lift acts ($x \le B$), 0 outboard of the tip-loss station.
-    pub(crate) lift_factor: Vec<f64>,
+    pub(crate) lift_factor: [f64; CHUNK],
     /// Built-in twist at the station $\theta_{tw}x$, rad.
-    pub(crate) twist_rad: Vec<f64>,
+    pub(crate) twist_rad: [f64; CHUNK],
     /// Sine of the twist, $\sin(\theta_{tw}x)$ (so the pitch's sine and
     /// cosine need no trig call in the loop).
-    pub(crate) twist_sin: Vec<f64>,
+    pub(crate) twist_sin: [f64; CHUNK],
     /// Cosine of the twist, $\cos(\theta_{tw}x)$.
-    pub(crate) twist_cos: Vec<f64>,
+    pub(crate) twist_cos: [f64; CHUNK],
 }
 
 impl Stations {
     /// The stations' distances from the hinge ϱ, m, with their quadrature
     /// weights in dϱ, m (the padding left out).
     pub fn radii_m(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
-        self.rho_m
+        self.chunks
             .iter()
-            .zip(&self.weight_m)
+            .flat_map(|c| c.rho_m.iter().zip(&c.weight_m))
             .filter(|(_, w)| **w != 0.0)
             .map(|(r, w)| (*r, *w))
     }
@@ -128,53 +137,53 @@ impl Stations {
         let xc = rotor.root_cutout_m / r;
         let xi = rotor.hinge_offset_m / r;
         let b = rotor.tip_loss;
-        let mut s = Stations {
-            rho_m: Vec::new(),
-            weight_m: Vec::new(),
-            lift_factor: Vec::new(),
-            twist_rad: Vec::new(),
-            twist_sin: Vec::new(),
-            twist_cos: Vec::new(),
-        };
+        // (x, weight in x, lift factor) of every real station.
+        let mut points: Vec<(f64, f64, f64)> = Vec::new();
         let mut push = |n: usize, a: f64, bb: f64, lift: f64| {
             if n == 0 || bb <= a {
                 return;
             }
             let (x, w) = gauss_legendre_on(n, a, bb);
-            for (xi_k, wk) in x.into_iter().zip(w) {
-                s.rho_m.push(r * (xi_k - xi));
-                s.weight_m.push(r * wk);
-                s.lift_factor.push(lift);
-                let tw = rotor.twist_rad * xi_k;
-                s.twist_rad.push(tw);
-                s.twist_sin.push(tw.sin());
-                s.twist_cos.push(tw.cos());
-            }
+            points.extend(x.into_iter().zip(w).map(|(x, w)| (x, w, lift)));
         };
         push(n_lift, xc, b, 1.0);
         push(n_tip, b, 1.0, 0.0);
-        // Pad to whole chunks with weightless stations (the kinematics loop
-        // runs on fixed-size chunks so that it vectorises).
-        while s.rho_m.len() % CHUNK != 0 {
-            let last = s.rho_m.last().copied().unwrap_or(0.0);
-            s.rho_m.push(last);
-            s.weight_m.push(0.0);
-            s.lift_factor.push(0.0);
-            s.twist_rad.push(0.0);
-            s.twist_sin.push(0.0);
-            s.twist_cos.push(1.0);
-        }
-        s
+        let chunks = points
+            .chunks(CHUNK)
+            .map(|part| {
+                // Padding: weightless stations at the last real one.
+                let last = part.last().map_or(0.0, |p| r * (p.0 - xi));
+                let mut c = StationChunk {
+                    rho_m: [last; CHUNK],
+                    weight_m: [0.0; CHUNK],
+                    lift_factor: [0.0; CHUNK],
+                    twist_rad: [0.0; CHUNK],
+                    twist_sin: [0.0; CHUNK],
+                    twist_cos: [1.0; CHUNK],
+                };
+                for (j, &(x, w, lift)) in part.iter().enumerate() {
+                    let tw = rotor.twist_rad * x;
+                    c.rho_m[j] = r * (x - xi);
+                    c.weight_m[j] = r * w;
+                    c.lift_factor[j] = lift;
+                    c.twist_rad[j] = tw;
+                    c.twist_sin[j] = tw.sin();
+                    c.twist_cos[j] = tw.cos();
+                }
+                c
+            })
+            .collect();
+        Stations { chunks }
     }
 
     /// Number of stations, padding included (a multiple of the loop's chunk of 8).
     pub fn len(&self) -> usize {
-        self.rho_m.len()
+        self.chunks.len() * CHUNK
     }
 
     /// Whether there are no stations at all.
     pub fn is_empty(&self) -> bool {
-        self.rho_m.is_empty()
+        self.chunks.is_empty()
     }
 }
 
@@ -426,59 +435,29 @@ pub fn blade_loads_of(
     };
 
     let half_rho_c = 0.5 * flow.density_kg_m3 * rotor.chord_m;
-    let mut acc = SpanSums::default();
-
-    match aero {
+    let v = SpanVelocities {
+        ut0,
+        ut1,
+        up0,
+        up1,
+        ur0,
+        ur1,
+    };
+    let acc = match aero {
         AeroModel::Section(section) => {
-            let re_per_u = rotor.chord_m / flow.kinematic_viscosity_m2_s;
-            let small = kinematics == Kinematics::SmallAngle;
-            let (sin_th0, cos_th0) = flow.collective_rad.sin_cos();
-            for k0 in (0..stations.len()).step_by(CHUNK) {
-                // Kinematics of a chunk of stations (branch-free, vectorises).
-                let (mut ut, mut up, mut u, mut phi) =
-                    ([0.0; CHUNK], [0.0; CHUNK], [0.0; CHUNK], [0.0; CHUNK]);
-                let rho = &stations.rho_m[k0..k0 + CHUNK];
-                for j in 0..CHUNK {
-                    ut[j] = ut0 + rho[j] * ut1;
-                    up[j] = up0 + rho[j] * up1;
-                    u[j] = (ut[j] * ut[j] + up[j] * up[j]).sqrt();
-                    phi[j] = fastmath::atan2_branchless(up[j], ut[j]);
-                }
-                for j in 0..CHUNK {
-                    let k = k0 + j;
-                    if u[j] == 0.0 {
-                        continue; // no chordwise wind, no load
-                    }
-                    let (ut, up, u) = (ut[j], up[j], u[j]);
-                    // α = θ + φ, φ = atan2(U_P, U_T).
-                    let (tw_s, tw_c) = (stations.twist_sin[k], stations.twist_cos[k]);
-                    let alpha = AngleOfAttack {
-                        rad: flow.collective_rad + stations.twist_rad[k] + phi[j],
-                        sin_pitch: sin_th0 * tw_c + cos_th0 * tw_s,
-                        cos_pitch: cos_th0 * tw_c - sin_th0 * tw_s,
-                        u_t: ut,
-                        u_p: up,
-                        u,
-                    };
-                    let c = section.coefficients_at(&alpha, u * re_per_u);
-                    let cl = c.cl * stations.lift_factor[k];
-                    // ½ρU²c·(cl cosφ + cd sinφ) with cosφ = U_T/U, sinφ = U_P/U;
-                    // the drag on the whole wind U_tot = yaw·U.
-                    let q_over_u = half_rho_c * if small { ut * ut / u } else { u };
-                    // The classic element skips the radial terms entirely.
-                    let (u_tot, cd_yaw, fr) = if yawed_flow {
-                        let ur = ur0 + rho[j] * ur1;
-                        let u_tot = (u * u + ur * ur).sqrt();
-                        let cd_yaw = c.cd * (u_tot / u);
-                        (u_tot, cd_yaw, q_over_u * cd_yaw * ur)
-                    } else {
-                        (u, c.cd, 0.0)
-                    };
-                    let fp = q_over_u * (cl * ut + cd_yaw * up);
-                    let ft = q_over_u * (cl * up - cd_yaw * ut);
-                    let drag_power = q_over_u * cd_yaw * u_tot * u_tot;
-                    acc.add(stations.weight_m[k], rho[j], fp, ft, fr, drag_power);
-                }
+            let run = SectionRun {
+                section,
+                half_rho_c,
+                re_per_u: rotor.chord_m / flow.kinematic_viscosity_m2_s,
+                collective_rad: flow.collective_rad,
+            };
+            // The kinematics switch and the radial flow are fixed for a run:
+            // one loop for each, with no branch on them inside.
+            match (kinematics, yawed_flow) {
+                (Kinematics::Exact, true) => run.sums::<false, true>(stations, &v),
+                (Kinematics::Exact, false) => run.sums::<false, false>(stations, &v),
+                (Kinematics::SmallAngle, true) => run.sums::<true, true>(stations, &v),
+                (Kinematics::SmallAngle, false) => run.sums::<true, false>(stations, &v),
             }
         }
         AeroModel::Linear {
@@ -487,41 +466,46 @@ pub fn blade_loads_of(
             reverse_flow_fix,
         } => {
             let half_rho_ac = half_rho_c * lift_slope_per_rad;
-            for k in 0..stations.len() {
-                let rho = stations.rho_m[k];
-                let ut = ut0 + rho * ut1;
-                let up = up0 + rho * up1;
-                let ur = ur0 + rho * ur1;
-                let theta = flow.collective_rad + stations.twist_rad[k];
-                let lift = half_rho_ac * stations.lift_factor[k];
-                let (abs_ut, sgn_ut) = if *reverse_flow_fix {
-                    (ut.abs(), if ut < 0.0 { -1.0 } else { 1.0 })
-                } else {
-                    (ut, 1.0)
-                };
-                // Drag on |U_T|, or with yawed flow on the resultant
-                // sqrt(U_T² + U_R²). Without the reverse-flow fix the mode is
-                // the classic closed-form element (signed U_T, no radial
-                // flow): yawed flow needs the fix's |U|.
-                let drag_speed = if yawed_flow && *reverse_flow_fix {
-                    (ut * ut + ur * ur).sqrt()
-                } else {
-                    abs_ut
-                };
-                let ur = if yawed_flow && *reverse_flow_fix {
-                    ur
-                } else {
-                    0.0
-                };
-                let fp = lift * abs_ut * (theta * ut + up);
-                let ft = lift * (theta * up * abs_ut + up * up * sgn_ut)
-                    - half_rho_c * cd0 * ut * drag_speed;
-                let fr = half_rho_c * cd0 * ur * drag_speed;
-                let drag_power = half_rho_c * cd0 * (ut * ut + ur * ur) * drag_speed;
-                acc.add(stations.weight_m[k], rho, fp, ft, fr, drag_power);
+            let mut acc = SpanSums::default();
+            for c in &stations.chunks {
+                for j in 0..CHUNK {
+                    let rho = c.rho_m[j];
+                    let ut = ut0 + rho * ut1;
+                    let up = up0 + rho * up1;
+                    let ur = ur0 + rho * ur1;
+                    let theta = flow.collective_rad + c.twist_rad[j];
+                    let lift = half_rho_ac * c.lift_factor[j];
+                    let (abs_ut, sgn_ut) = if *reverse_flow_fix {
+                        (ut.abs(), if ut < 0.0 { -1.0 } else { 1.0 })
+                    } else {
+                        (ut, 1.0)
+                    };
+                    // Drag on |U_T|, or with yawed flow on the resultant
+                    // sqrt(U_T² + U_R²). Without the reverse-flow fix the mode is
+                    // the classic closed-form element (signed U_T, no radial
+                    // flow): yawed flow needs the fix's |U|.
+                    let drag_speed = if yawed_flow && *reverse_flow_fix {
+                        (ut * ut + ur * ur).sqrt()
+                    } else {
+                        abs_ut
+                    };
+                    let ur = if yawed_flow && *reverse_flow_fix {
+                        ur
+                    } else {
+                        0.0
+                    };
+                    let fp = lift * abs_ut * (theta * ut + up);
+                    let ft = lift * (theta * up * abs_ut + up * up * sgn_ut)
+                        - half_rho_c * cd0 * ut * drag_speed;
+                    let fr = half_rho_c * cd0 * ur * drag_speed;
+                    let drag_power = half_rho_c * cd0 * (ut * ut + ur * ur) * drag_speed;
+                    acc.add(j, c.weight_m[j], rho, fp, ft, fr, drag_power);
+                }
             }
+            acc
         }
     }
+    .total();
 
     // Moment arms: ϱ about the hinge; e + ϱcosβ about the shaft. The radial
     // force F_R acts along e_r = (cosβcosψ, cosβsinψ, sinβ): no flap moment,
@@ -540,9 +524,145 @@ pub fn blade_loads_of(
     }
 }
 
-/// Running span integrals: ∫F_P, ∫ϱF_P, ∫F_T, ∫ϱF_T, ∫F_R, ∫ϱF_R, ∫D'U_tot.
-#[derive(Default)]
+/// The air velocities along a blade, affine in ϱ: $U_T = u_{t0} + \varrho u_{t1}$,
+/// $U_P = u_{p0} + \varrho u_{p1}$, $U_R = u_{r0} + \varrho u_{r1}$ (0 without yawed flow).
+#[derive(Clone, Copy)]
+struct SpanVelocities {
+    ut0: f64,
+    ut1: f64,
+    up0: f64,
+    up1: f64,
+    ur0: f64,
+    ur1: f64,
+}
+
+/// What the section loop of one blade needs besides the stations and the velocities.
+struct SectionRun<'a> {
+    section: &'a Section,
+    /// $\tfrac12\rho c$, kg/m².
+    half_rho_c: f64,
+    /// $c/\nu$: the Reynolds number per unit chordwise speed, s/m.
+    re_per_u: f64,
+    /// Collective θ0, rad.
+    collective_rad: f64,
+}
+
+/// One chunk of stations' chordwise flow.
+struct ChunkFlow {
+    ut: [f64; CHUNK],
+    up: [f64; CHUNK],
+    u: [f64; CHUNK],
+    /// $1/U$, or 0 where $U = 0$: there the section carries no load, and a
+    /// zero $1/U$ zeroes every force of the station without a branch.
+    inv_u: [f64; CHUNK],
+}
+
+impl SectionRun<'_> {
+    /// The span sums of the section loads (docs/theory.md §5), a chunk at a
+    /// time in three passes: the kinematics and angles of attack, the
+    /// section coefficients, the forces. The first and last have no
+    /// branches and vectorise. `SMALL`: the small-angle switch $U^2\to
+    /// U_T^2$; `YAWED`: the radial flow of §13.
+    // The lane index j runs over several arrays at once.
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    fn sums<const SMALL: bool, const YAWED: bool>(
+        &self,
+        stations: &Stations,
+        v: &SpanVelocities,
+    ) -> SpanSums {
+        let (sin_th0, cos_th0) = self.collective_rad.sin_cos();
+        let mut acc = SpanSums::default();
+        for c in &stations.chunks {
+            let mut f = ChunkFlow {
+                ut: [0.0; CHUNK],
+                up: [0.0; CHUNK],
+                u: [0.0; CHUNK],
+                inv_u: [0.0; CHUNK],
+            };
+            let mut alpha = ChunkAngles {
+                rad: [0.0; CHUNK],
+                sin: [0.0; CHUNK],
+                cos: [0.0; CHUNK],
+            };
+            let mut reynolds = [0.0; CHUNK];
+            for j in 0..CHUNK {
+                let rho = c.rho_m[j];
+                let ut = v.ut0 + rho * v.ut1;
+                let up = v.up0 + rho * v.up1;
+                let u = (ut * ut + up * up).sqrt();
+                let inv_u = if u == 0.0 { 0.0 } else { 1.0 / u };
+                // α = θ + φ, φ = atan2(U_P, U_T); sin α, cos α by angle
+                // addition with sin φ = U_P/U, cos φ = U_T/U.
+                let (tw_s, tw_c) = (c.twist_sin[j], c.twist_cos[j]);
+                let sin_pitch = sin_th0 * tw_c + cos_th0 * tw_s;
+                let cos_pitch = cos_th0 * tw_c - sin_th0 * tw_s;
+                let (sin_phi, cos_phi) = (up * inv_u, ut * inv_u);
+                alpha.rad[j] =
+                    self.collective_rad + c.twist_rad[j] + fastmath::atan2_branchless(up, ut);
+                alpha.sin[j] = sin_pitch * cos_phi + cos_pitch * sin_phi;
+                alpha.cos[j] = cos_pitch * cos_phi - sin_pitch * sin_phi;
+                reynolds[j] = u * self.re_per_u;
+                (f.ut[j], f.up[j], f.u[j], f.inv_u[j]) = (ut, up, u, inv_u);
+            }
+            let (mut cl, mut cd) = ([0.0; CHUNK], [0.0; CHUNK]);
+            self.section
+                .coefficients_chunk(&alpha, &reynolds, &mut cl, &mut cd);
+            for j in 0..CHUNK {
+                let (ut, up, u, inv_u) = (f.ut[j], f.up[j], f.u[j], f.inv_u[j]);
+                let rho = c.rho_m[j];
+                let cl = cl[j] * c.lift_factor[j];
+                // ½ρU²c·(cl cosφ + cd sinφ) with cosφ = U_T/U, sinφ = U_P/U;
+                // the drag on the whole wind U_tot = yaw·U.
+                let q_over_u = self.half_rho_c * if SMALL { ut * ut * inv_u } else { u };
+                // The classic element skips the radial terms entirely.
+                let (u_tot, cd_yaw, fr) = if YAWED {
+                    let ur = v.ur0 + rho * v.ur1;
+                    let u_tot = (u * u + ur * ur).sqrt();
+                    let cd_yaw = cd[j] * (u_tot * inv_u);
+                    (u_tot, cd_yaw, q_over_u * cd_yaw * ur)
+                } else {
+                    (u, cd[j], 0.0)
+                };
+                let fp = q_over_u * (cl * ut + cd_yaw * up);
+                let ft = q_over_u * (cl * up - cd_yaw * ut);
+                let drag_power = q_over_u * cd_yaw * u_tot * u_tot;
+                acc.add(j, c.weight_m[j], rho, fp, ft, fr, drag_power);
+            }
+        }
+        acc
+    }
+}
+
+/// Running span integrals ∫F_P, ∫ϱF_P, ∫F_T, ∫ϱF_T, ∫F_R, ∫ϱF_R, ∫D'U_tot,
+/// one partial sum per lane of a chunk (so the loop that forms them
+/// vectorises), added up by [`SpanSums::total`].
 struct SpanSums {
+    fp: [f64; CHUNK],
+    fp_rho: [f64; CHUNK],
+    ft: [f64; CHUNK],
+    ft_rho: [f64; CHUNK],
+    fr: [f64; CHUNK],
+    fr_rho: [f64; CHUNK],
+    drag_power: [f64; CHUNK],
+}
+
+impl Default for SpanSums {
+    fn default() -> Self {
+        SpanSums {
+            fp: [0.0; CHUNK],
+            fp_rho: [0.0; CHUNK],
+            ft: [0.0; CHUNK],
+            ft_rho: [0.0; CHUNK],
+            fr: [0.0; CHUNK],
+            fr_rho: [0.0; CHUNK],
+            drag_power: [0.0; CHUNK],
+        }
+    }
+}
+
+/// The span integrals of [`SpanSums`].
+struct SpanIntegrals {
     fp: f64,
     fp_rho: f64,
     ft: f64,
@@ -553,17 +673,34 @@ struct SpanSums {
 }
 
 impl SpanSums {
+    /// Add a station's loads, weighted, to lane `j`.
+    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    fn add(&mut self, w: f64, rho: f64, fp: f64, ft: f64, fr: f64, drag_power: f64) {
+    fn add(&mut self, j: usize, w: f64, rho: f64, fp: f64, ft: f64, fr: f64, drag_power: f64) {
         let wfp = w * fp;
         let wft = w * ft;
         let wfr = w * fr;
-        self.fp += wfp;
-        self.fp_rho += wfp * rho;
-        self.ft += wft;
-        self.ft_rho += wft * rho;
-        self.fr += wfr;
-        self.fr_rho += wfr * rho;
-        self.drag_power += w * drag_power;
+        self.fp[j] += wfp;
+        self.fp_rho[j] += wfp * rho;
+        self.ft[j] += wft;
+        self.ft_rho[j] += wft * rho;
+        self.fr[j] += wfr;
+        self.fr_rho[j] += wfr * rho;
+        self.drag_power[j] += w * drag_power;
+    }
+
+    /// The integrals: the lanes added up.
+    #[inline]
+    fn total(&self) -> SpanIntegrals {
+        let sum = |a: &[f64; CHUNK]| a.iter().sum::<f64>();
+        SpanIntegrals {
+            fp: sum(&self.fp),
+            fp_rho: sum(&self.fp_rho),
+            ft: sum(&self.ft),
+            ft_rho: sum(&self.ft_rho),
+            fr: sum(&self.fr),
+            fr_rho: sum(&self.fr_rho),
+            drag_power: sum(&self.drag_power),
+        }
     }
 }

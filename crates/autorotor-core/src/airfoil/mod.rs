@@ -30,8 +30,11 @@ pub mod xfoil;
 
 pub use extend::{extend_to_360, ExtensionOptions};
 
+use crate::aero::CHUNK;
+use crate::model::units::wrap_pi;
 pub use parametric::ParametricAirfoil;
 pub use shipped::Surface;
+use std::f64::consts::PI;
 use std::sync::Arc;
 pub use table::{AirfoilTable, PolarAtRe};
 
@@ -150,6 +153,32 @@ impl AngleOfAttack {
     }
 }
 
+/// The angles of attack of a chunk of [`CHUNK`] blade elements with their
+/// sines and cosines: the blade-element loop's form of [`AngleOfAttack`],
+/// one array per quantity.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ChunkAngles {
+    /// α, rad, any finite angles (wrapped by the section).
+    pub rad: [f64; CHUNK],
+    /// sin α, as [`AngleOfAttack::sin_cos`] forms it (0 where U = 0).
+    pub sin: [f64; CHUNK],
+    /// cos α, as [`AngleOfAttack::sin_cos`] forms it (0 where U = 0).
+    pub cos: [f64; CHUNK],
+}
+
+impl ChunkAngles {
+    /// The angles wrapped into (−π, π] as [`wrap_pi`] does; one branch per
+    /// chunk, as they are almost always inside already.
+    #[inline(always)]
+    pub fn wrapped_rad(&self) -> [f64; CHUNK] {
+        let mut a = self.rad;
+        if a.iter().any(|&x| !(x > -PI && x <= PI)) {
+            a = a.map(wrap_pi);
+        }
+        a
+    }
+}
+
 /// A blade section: tabulated, parametric, or the user's own. An enum, so
 /// the hot loop dispatches the shipped kinds statically; [`Section::Custom`]
 /// is the escape hatch for any other section model.
@@ -225,6 +254,34 @@ impl Section {
             Section::Parametric(p) => p.coefficients_at(alpha),
             Section::Table(t) => t.coefficients(alpha.rad, reynolds),
             Section::Custom(c) => c.coefficients(alpha.rad, reynolds),
+        }
+    }
+
+    /// Lift and drag coefficients of a chunk of blade elements at angles
+    /// `alpha` and Reynolds numbers `reynolds`: what
+    /// [`Section::coefficients_at`] gives each (the hot loop's form).
+    #[inline(always)]
+    pub(crate) fn coefficients_chunk(
+        &self,
+        alpha: &ChunkAngles,
+        reynolds: &[f64; CHUNK],
+        cl: &mut [f64; CHUNK],
+        cd: &mut [f64; CHUNK],
+    ) {
+        match self {
+            Section::Parametric(p) => p.coefficients_chunk(alpha, cl, cd),
+            Section::Table(t) => {
+                for j in 0..CHUNK {
+                    let c = t.coefficients(alpha.rad[j], reynolds[j]);
+                    (cl[j], cd[j]) = (c.cl, c.cd);
+                }
+            }
+            Section::Custom(m) => {
+                for j in 0..CHUNK {
+                    let c = m.coefficients(alpha.rad[j], reynolds[j]);
+                    (cl[j], cd[j]) = (c.cl, c.cd);
+                }
+            }
         }
     }
 

@@ -10,7 +10,8 @@
 //! $a = 5.73$/rad, stall at 0.26 rad, $c_d = 0.0087 - 0.0216|\alpha| + 0.4\alpha^2$.
 //! The lift drop at stall is a discontinuity, as in that reference model.
 
-use super::{AngleOfAttack, Coefficients};
+use super::{AngleOfAttack, ChunkAngles, Coefficients};
+use crate::aero::CHUNK;
 use crate::model::units::wrap_pi;
 
 /// Linear lift, quadratic drag polar, flat plate beyond stall.
@@ -67,6 +68,37 @@ impl ParametricAirfoil {
                 cd: self.cd0 + self.cd90 * s * s,
                 cm: 0.0,
             }
+        }
+    }
+}
+
+impl ParametricAirfoil {
+    /// Lift and drag coefficients of a chunk of blade elements: what
+    /// [`ParametricAirfoil::coefficients_at`] gives each, with both regimes
+    /// formed and one selected (no branch, so that the loop vectorises).
+    #[inline(always)]
+    pub(crate) fn coefficients_chunk(
+        &self,
+        alpha: &ChunkAngles,
+        cl: &mut [f64; CHUNK],
+        cd: &mut [f64; CHUNK],
+    ) {
+        let wrapped = alpha.wrapped_rad();
+        for j in 0..CHUNK {
+            let a = wrapped[j];
+            let abs_a = a.abs();
+            let (s, c) = (alpha.sin[j], alpha.cos[j]);
+            let attached = abs_a <= self.stall_rad;
+            cl[j] = if attached {
+                self.lift_slope_per_rad * a
+            } else {
+                self.cd90 * s * c
+            };
+            cd[j] = if attached {
+                self.cd0 + self.cd1_per_rad * abs_a + self.cd2_per_rad2 * a * a
+            } else {
+                self.cd0 + self.cd90 * s * s
+            };
         }
     }
 }
