@@ -272,7 +272,7 @@ impl Section {
             Section::Parametric(p) => p.coefficients_chunk(alpha, cl, cd),
             Section::Table(t) => {
                 for j in 0..CHUNK {
-                    let c = t.coefficients(alpha.rad[j], reynolds[j]);
+                    let c = t.lookup(alpha.rad[j], reynolds[j]);
                     (cl[j], cd[j]) = (c.cl, c.cd);
                 }
             }

@@ -22,7 +22,8 @@
 //! segments, so each polar's piecewise-linear curve is unchanged), and a uniform bucket index
 //! over [−π, π] maps α to the last grid point at or before the bucket start, followed by a
 //! short forward scan. One search then serves every Re; per-point slopes, ln Re and
-//! 1/Δ ln Re are precomputed.
+//! 1/Δ ln Re are precomputed. The Re interval is found the same way: a uniform bucket index
+//! over the table's ln Re range, then a short forward scan.
 
 use std::f64::consts::{PI, TAU};
 use std::fmt;
@@ -39,6 +40,11 @@ const MAX_BUCKETS: usize = 1 << 13;
 /// Bucket starts are taken this far below the exact bucket edge, so that rounding in the
 /// bucket computation can never place the scan start after the right segment.
 const BUCKET_EDGE_MARGIN_RAD: f64 = 1e-12;
+/// Bucket count of the ln Re index (uniform over the table's ln Re range).
+const RE_BUCKETS: usize = 64;
+/// Re bucket starts are taken this far below the exact edge in ln Re (far more than the
+/// few ulp of [`FastLn`]), so that the scan never starts after the right interval.
+const RE_BUCKET_EDGE_MARGIN: f64 = 1e-9;
 
 /// One polar: coefficients against angle of attack at one Reynolds number.
 #[derive(Clone, Debug, PartialEq)]
@@ -98,7 +104,8 @@ pub struct AirfoilTable {
     reynolds_max: f64,
     /// `re_intervals[j]`: between polars j and j + 1.
     re_intervals: Vec<ReInterval>,
-    fast_ln: Box<FastLn>,
+    /// ln Re and the Re bucket index (boxed: the table stays small).
+    re_index: Box<ReIndex>,
 }
 
 /// Precomputed data of the Re interval between polars j and j + 1.
@@ -110,6 +117,19 @@ struct ReInterval {
     ln_reynolds_lo: f64,
     /// 1 / (ln Re_{j+1} − ln Re_j).
     inv_dln_reynolds: f64,
+}
+
+/// The Re side of the lookup: the logarithm, and a uniform bucket index over ln Re.
+#[derive(Clone)]
+struct ReIndex {
+    fast_ln: FastLn,
+    /// ln Re of the lowest polar (by [`FastLn`]).
+    ln_reynolds_min: f64,
+    /// 1/h of the Re buckets.
+    inv_bucket_width: f64,
+    /// For Re bucket k (starting at ln Re_min + k·h), the last interval at or before its
+    /// start (unused with a single polar).
+    bucket_start: [u32; RE_BUCKETS],
 }
 
 impl fmt::Debug for AirfoilTable {
@@ -233,8 +253,8 @@ impl AirfoilTable {
         grid_alpha_rad.push(f64::NAN);
 
         let reynolds: Vec<f64> = full.iter().map(|p| p.reynolds).collect();
-        let fast_ln = Box::new(FastLn::new());
-        let re_intervals = reynolds
+        let fast_ln = FastLn::new();
+        let re_intervals: Vec<ReInterval> = reynolds
             .windows(2)
             .map(|w| {
                 let (ln_lo, ln_hi) = (fast_ln.ln(w[0]), fast_ln.ln(w[1]));
@@ -245,6 +265,17 @@ impl AirfoilTable {
                 }
             })
             .collect();
+        // The ln Re bucket index: for each bucket, the intervals wholly below its start.
+        let ln_reynolds_min = fast_ln.ln(reynolds[0]);
+        let re_bucket_width =
+            (fast_ln.ln(reynolds[n_polars - 1]) - ln_reynolds_min) / RE_BUCKETS as f64;
+        let re_bucket_start = std::array::from_fn(|k| {
+            let edge = ln_reynolds_min + k as f64 * re_bucket_width - RE_BUCKET_EDGE_MARGIN;
+            re_intervals
+                .iter()
+                .filter(|r| fast_ln.ln(r.reynolds_hi) <= edge)
+                .count() as u32
+        });
         Ok(AirfoilTable {
             name: name.to_string(),
             polars: full,
@@ -256,7 +287,12 @@ impl AirfoilTable {
             reynolds_max: reynolds[n_polars - 1],
             reynolds,
             re_intervals,
-            fast_ln,
+            re_index: Box::new(ReIndex {
+                fast_ln,
+                ln_reynolds_min,
+                inv_bucket_width: 1.0 / re_bucket_width,
+                bucket_start: re_bucket_start,
+            }),
         })
     }
 
@@ -315,12 +351,20 @@ impl AirfoilTable {
     /// NaN uses the lowest polar. A non-finite α gives NaN coefficients.
     #[inline]
     pub fn coefficients(&self, alpha_rad: f64, reynolds: f64) -> Coefficients {
+        self.lookup(alpha_rad, reynolds)
+    }
+
+    /// [`AirfoilTable::coefficients`], always inlined: the blade-element loop's form (which
+    /// leaves out what it does not use, c_m).
+    #[inline(always)]
+    pub(crate) fn lookup(&self, alpha_rad: f64, reynolds: f64) -> Coefficients {
         let alpha_rad = wrap_alpha_rad(alpha_rad);
 
         // Segment search: bucket (saturating cast: NaN and α < −π give bucket 0), then one
         // branch-free step and a rarely taken scan; the NaN sentinel stops both.
-        let bucket = ((alpha_rad + PI) * self.inv_bucket_width_rad) as i64;
-        let bucket = bucket.clamp(0, self.bucket_start.len() as i64 - 1) as usize;
+        // (An i32 cast: the cheapest saturating one, and the bucket count fits.)
+        let bucket = ((alpha_rad + PI) * self.inv_bucket_width_rad) as i32;
+        let bucket = bucket.clamp(0, self.bucket_start.len() as i32 - 1) as usize;
         let mut i = self.bucket_start[bucket] as usize;
         i += usize::from(self.grid_alpha_rad[i + 1] <= alpha_rad);
         while self.grid_alpha_rad[i + 1] <= alpha_rad {
@@ -338,14 +382,18 @@ impl AirfoilTable {
         if reynolds >= self.reynolds_max {
             return self.nodes[row + last].eval(d_rad);
         }
-        // Here Re_min < Re < Re_max, so the scan stops at an interval j ≤ last − 1.
-        let mut j = 0;
+        // Re is finite and normal here (strictly between two valid Reynolds numbers).
+        let index = &*self.re_index;
+        let ln_reynolds = index.fast_ln.ln(reynolds);
+        // Here Re_min < Re < Re_max, so the scan (from the Re bucket's start, at or before
+        // the interval that holds Re) stops at an interval j ≤ last − 1.
+        let bucket = ((ln_reynolds - index.ln_reynolds_min) * index.inv_bucket_width) as i32;
+        let mut j = index.bucket_start[bucket.clamp(0, RE_BUCKETS as i32 - 1) as usize] as usize;
         while self.re_intervals[j].reynolds_hi <= reynolds {
             j += 1;
         }
         let interval = &self.re_intervals[j];
-        // Re is finite and normal here (strictly between two valid Reynolds numbers).
-        let w = (self.fast_ln.ln(reynolds) - interval.ln_reynolds_lo) * interval.inv_dln_reynolds;
+        let w = (ln_reynolds - interval.ln_reynolds_lo) * interval.inv_dln_reynolds;
         let pair = &self.nodes[row + j..row + j + 2]; // one bounds check for both
         let lo = pair[0].eval(d_rad);
         let hi = pair[1].eval(d_rad);
@@ -862,6 +910,40 @@ mod tests {
         let hi = table.coefficients(0.3, 1e6);
         let mid = table.coefficients(0.3, re_mid);
         assert!((mid.cl - 0.5 * (lo.cl + hi.cl)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn reynolds_bucket_index_finds_the_bracketing_polars() {
+        // Unevenly spaced Reynolds numbers, some closer than a bucket: the bucket index and
+        // its scan must find the same bracket as a search from the lowest polar.
+        let res = [2e4, 2.1e4, 2.15e4, 9e4, 3e5, 3.01e5, 5e6, 1e7];
+        let polars: Vec<_> = res
+            .iter()
+            .enumerate()
+            .map(|(k, &re)| full_polar(re, 72, 0.05 * k as f64))
+            .collect();
+        let table = AirfoilTable::new("buckets", polars, false).unwrap();
+        let alpha = 0.37;
+        let at = |k: usize| table.coefficients(alpha, res[k]);
+        for i in 0..2000 {
+            let re = 2e4 * (500.0_f64).powf(i as f64 / 1999.0);
+            let j = res
+                .iter()
+                .rposition(|&r| r <= re)
+                .unwrap()
+                .min(res.len() - 2);
+            let w = (re.ln() - res[j].ln()) / (res[j + 1].ln() - res[j].ln());
+            let (lo, hi) = (at(j), at(j + 1));
+            let c = table.coefficients(alpha, re);
+            assert!(
+                (c.cl - (lo.cl + w * (hi.cl - lo.cl))).abs() < 1e-12,
+                "Re {re}"
+            );
+            assert!(
+                (c.cd - (lo.cd + w * (hi.cd - lo.cd))).abs() < 1e-12,
+                "Re {re}"
+            );
+        }
     }
 
     #[test]
