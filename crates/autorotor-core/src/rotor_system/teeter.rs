@@ -23,7 +23,7 @@
 //! frame with $\ddot\beta_T = \dot\Omega = 0$ (the mass matrix is diagonal).
 
 use super::hub::V3;
-use super::{HingeLoads, Inputs, RotorSystem, StateLayout};
+use super::{HingeLoads, Inputs, RotorSpeedEquation, RotorSystem, StateLayout};
 use crate::aero::{blade_loads_of, BladeAttitude, BladeFlow, BladeLoads, BladeRoot};
 use crate::inflow::{InflowForcing, InflowModel};
 use crate::model::rotor::Teeter;
@@ -297,7 +297,17 @@ impl RotorSystem<'_> {
         t: &Teeter,
         aero_torque_nm: f64,
     ) -> (f64, f64) {
-        let terms = self.pair_terms(u, x, t);
+        self.pair_torque_balance_with(&self.pair_terms(u, x, t), u, aero_torque_nm)
+    }
+
+    /// [`RotorSystem::pair_torque_balance`] with the pair's terms given.
+    #[inline]
+    fn pair_torque_balance_with(
+        &self,
+        terms: &PairTerms,
+        u: &Inputs,
+        aero_torque_nm: f64,
+    ) -> (f64, f64) {
         let r = &self.model.rotor;
         let inertia = r.hub_polar_inertia_kg_m2() + terms.blade_polar_inertia;
         (
@@ -333,9 +343,18 @@ impl RotorSystem<'_> {
                 forcing.moment_cos_nm += l.thrust_moment_nm * b.attitude.cos_psi;
             }
         }
+        // The pair's inertial terms serve both equations: formed once.
+        let terms = self.pair_terms(u, x, t);
         dx[StateLayout::FLAP0] = x[StateLayout::FLAP0 + 1];
-        dx[StateLayout::FLAP0 + 1] = self.teeter_acceleration(u, x, t, &loads);
-        dx[StateLayout::OMEGA] = self.rotor_acceleration(u, x, torque);
+        dx[StateLayout::FLAP0 + 1] = self.teeter_acceleration_with(&terms, x, t, &loads);
+        let full_speed = self.rotor_speed_free()
+            && self.model.options.rotor_speed_equation == RotorSpeedEquation::Full;
+        dx[StateLayout::OMEGA] = if full_speed {
+            let (net, inertia) = self.pair_torque_balance_with(&terms, u, torque);
+            net / inertia
+        } else {
+            self.rotor_acceleration(u, x, torque)
+        };
         (torque, forcing)
     }
 
