@@ -221,7 +221,9 @@ fn report_run_figure_draws_its_limits_its_stops_and_every_contact() {
     assert!(contacts > 0);
     assert_eq!(contact_markers(&svg), contacts + 1);
 
-    // Panels: rotor speed, shaft angle, load factor, β at 180°, β at 0°.
+    // Panels: rotor speed, shaft angle, load factor, β at 180°, β at 0°
+    // (no airspeed: it is constant).
+    assert!(!svg.contains(AIRSPEED_LABEL), "an airspeed panel");
     let ticks = y_ticks(&svg);
     assert_eq!(ticks.len(), 5, "{ticks:?}");
     let r = &s["rotor_speed"];
@@ -322,6 +324,8 @@ fn report_piloted_run_figure_draws_the_load_factor_it_was_asked_for() {
     ] {
         assert!(svg.contains(label), "no `{label}` in run.svg");
     }
+    // The pilot does not fly the flight path: the airspeed is constant.
+    assert!(!svg.contains(AIRSPEED_LABEL), "an airspeed panel");
     // The load-factor axis covers the target (1 → 0.2 → 1) and what was flown.
     let summary = json(&fs::read_to_string(out.join("summary.json")).unwrap());
     let n = &summary["safety"]["load_factor"];
@@ -331,6 +335,137 @@ fn report_piloted_run_figure_draws_the_load_factor_it_was_asked_for() {
         &[0.0, 0.2, 1.0, num(&n["min"]), num(&n["max"])],
         "load factor",
     );
+
+    // Along the flight path the pushover dives and speeds up: the airspeed
+    // panel follows the load factor, its axis covering history.csv's airspeeds.
+    let config = write(
+        tmp.path(),
+        "path.toml",
+        &format!("{}\n[pilot]\nflight_path = true\n", piloted()),
+    );
+    let out = tmp.path().join("path");
+    let o = autorotor(&[
+        "simulate",
+        path_str(&config),
+        "--out",
+        path_str(&out),
+        "--plot",
+        "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let svg = figure(&out, "run");
+    assert!(svg.contains(AIRSPEED_LABEL), "no airspeed panel");
+    let v = history_column(&out, "airspeed_m_s");
+    let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    assert!(v[0] == 36.48 && hi > 37.0, "{} to {hi}", v[0]);
+    let ticks = y_ticks(&svg);
+    assert_eq!(ticks.len(), 6, "{ticks:?}");
+    covers(&ticks[3], &v, "airspeed");
+}
+
+/// The 30 ft rotor at θ0 = 6° and α_s = 4° for 2 s while a schedule takes
+/// the airspeed from 36.48 m/s (until 0.5 s) to `end` m/s (at 1.5 s), with
+/// an aircraft mass (the load factor).
+fn airspeed_schedule(end: f64) -> String {
+    format!(
+        r#"
+preset = "prototype-30ft"
+
+[airfoil]
+kind = "parametric"
+
+[initial]
+rotor_speed_rpm = 380.0
+
+[maneuver]
+duration_s = 2.0
+airspeed_m_s = {{ t_s = [0.0, 0.5, 1.5], values = [36.48, 36.48, {end:?}], interpolation = "smooth" }}
+collective_deg = 6.0
+shaft_angle_deg = 4.0
+
+[aircraft]
+mass_kg = 1269.2
+"#
+    )
+}
+
+/// The values of column `name` of `dir/history.csv`.
+fn history_column(dir: &Path, name: &str) -> Vec<f64> {
+    let text = fs::read_to_string(dir.join("history.csv")).unwrap();
+    let mut lines = text.lines();
+    let i = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .position(|c| c == name)
+        .unwrap_or_else(|| panic!("no column {name} in history.csv"));
+    lines
+        .map(|l| l.split(',').nth(i).unwrap().parse().unwrap())
+        .collect()
+}
+
+const AIRSPEED_LABEL: &str = "airspeed V [m/s]";
+
+#[test]
+fn report_run_figure_draws_the_airspeed_when_it_varies() {
+    let tmp = TempDir::new().unwrap();
+    // The configuration `name`.toml run into `name`/ (or `again`/).
+    let run = |name: &str, text: &str, again: bool| {
+        let config = write(tmp.path(), &format!("{name}.toml"), text);
+        let out = tmp.path().join(if again { "again" } else { name });
+        let o = autorotor(&[
+            "simulate",
+            path_str(&config),
+            "--out",
+            path_str(&out),
+            "--plot",
+            "-q",
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        out
+    };
+    // 36.48 → 32 m/s: rotor speed, shaft angle, load factor, airspeed, β at 180° and 0°.
+    let out = run("slowing", &airspeed_schedule(32.0), false);
+    let svg = figure(&out, "run");
+    assert!(svg.contains(AIRSPEED_LABEL), "no airspeed panel");
+    let ticks = y_ticks(&svg);
+    assert_eq!(ticks.len(), 6, "{ticks:?}");
+    let v = history_column(&out, "airspeed_m_s");
+    let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    assert!(
+        (lo - 32.0).abs() < 1e-9 && (hi - 36.48).abs() < 1e-9,
+        "{lo} {hi}"
+    );
+    covers(&ticks[3], &v, "airspeed");
+    // The panels around it are still the load factor and the flap at ψ = 180°.
+    let summary = json(&fs::read_to_string(out.join("summary.json")).unwrap());
+    let n = &summary["safety"]["load_factor"];
+    covers(
+        &ticks[2],
+        &[num(&n["min"]), num(&n["max"]), 0.0],
+        "load factor",
+    );
+    let nose: Vec<f64> = summary["safety"]["flap_at_azimuth"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|b| [num(&b["fore_min_deg"]), num(&b["fore_max_deg"])])
+        .collect();
+    covers(&ticks[4], &nose, "β at ψ = 180°");
+    // Deterministic: the same files on a rerun.
+    let again = run("slowing", &airspeed_schedule(32.0), true);
+    same_figure(&out, &again, "run");
+
+    // 36.48 → 36.3 m/s, within 1 % of the mean: no airspeed panel, as at
+    // a constant airspeed.
+    let out = run("nearly_constant", &airspeed_schedule(36.3), false);
+    let v = history_column(&out, "airspeed_m_s");
+    let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(lo < 36.4, "the airspeed does change ({lo})");
+    let svg = figure(&out, "run");
+    assert!(!svg.contains(AIRSPEED_LABEL), "an airspeed panel");
+    assert_eq!(y_ticks(&svg).len(), 5);
 }
 
 #[test]

@@ -11,10 +11,15 @@
 //! 3. With `[aircraft] mass_kg`: the load factor n = L/(m g₀), every row
 //!    and per revolution, and the pilot's target n(t) when a pilot flies
 //!    `maneuver.load_factor`.
-//! 4. and 5. Each blade's flap angle where it passes ψ = 180° (over the
+//! 4. When the airspeed varies over the run (a pilot flying the flight
+//!    path, `pilot.flight_path`, or a schedule `maneuver.airspeed_m_s`): the
+//!    airspeed V of every row. It varies when its range over the history
+//!    rows, max − min, exceeds [`AIRSPEED_VARIES_FRACTION`] of their mean;
+//!    a constant-airspeed run has no such panel.
+//! 5. and 6. Each blade's flap angle where it passes ψ = 180° (over the
 //!    nose) and ψ = 0° (over the tail), from `azimuth.csv`, with the flap
 //!    stops and `limits.clearance_flap_deg`.
-//! 6. For a teetering hub, the teeter angle with its stops.
+//! 7. For a teetering hub, the teeter angle with its stops.
 //!
 //! Every stop contact of the safety metrics is a point at its start time and
 //! its angle farthest beyond the stop (a flap contact in the ψ panel of the
@@ -37,10 +42,11 @@ pub const STEM: &str = "run";
 
 /// The `history.csv` columns the figure reads (a run keeps them in memory,
 /// [`crate::output::CsvRecorder::keep`]).
-pub const COLUMNS: [&str; 5] = [
+pub const COLUMNS: [&str; 6] = [
     "t_s",
     "rotor_speed_rpm",
     "shaft_angle_deg",
+    "airspeed_m_s",
     "lift_n",
     "teeter_deg",
 ];
@@ -50,6 +56,12 @@ pub const HISTORY_LABEL: &str = "every history row";
 pub const REVOLUTION_LABEL: &str = "per-revolution mean";
 pub const TARGET_LABEL: &str = "target n(t) (maneuver.load_factor)";
 pub const CONTACT_LABEL: &str = "stop contact (start, deepest angle)";
+pub const AIRSPEED_LABEL: &str = "airspeed V [m/s]";
+
+/// The airspeed varies over a run, and is drawn, when max − min of its
+/// history rows exceeds this fraction of their mean (1 %: 0.35 m/s at
+/// 35 m/s; a constant airspeed, the same in every row, never does).
+pub const AIRSPEED_VARIES_FRACTION: f64 = 0.01;
 
 /// Samples of the pilot's target n(t) over the run.
 const TARGET_SAMPLES: usize = 600;
@@ -259,6 +271,30 @@ fn load_factor_panel(d: &RunData) -> Option<Panel> {
     Some(fitted("load factor n [g]", s, Vec::new(), true))
 }
 
+/// Whether the airspeeds `v` of the history rows vary
+/// ([`AIRSPEED_VARIES_FRACTION`]); rows without a number are left out.
+pub fn airspeed_varies(v: &[f64]) -> bool {
+    let finite: Vec<f64> = v.iter().copied().filter(|v| v.is_finite()).collect();
+    if finite.len() < 2 {
+        return false;
+    }
+    let lo = finite.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = finite.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let mean = finite.iter().sum::<f64>() / finite.len() as f64;
+    hi - lo > AIRSPEED_VARIES_FRACTION * mean.abs()
+}
+
+/// The airspeed of every history row, when it varies over the run.
+fn airspeed_panel(d: &RunData) -> Option<Panel> {
+    let points = history_points(d.history, "airspeed_m_s", 1.0);
+    let v: Vec<f64> = points.iter().map(|p| p.1).collect();
+    if !airspeed_varies(&v) {
+        return None;
+    }
+    let s = vec![series(HISTORY_LABEL, history_style(), points)];
+    Some(fitted(AIRSPEED_LABEL, s, Vec::new(), false))
+}
+
 /// The contacts with `stop` kinds for which `keep` holds, as points.
 fn contact_points(d: &RunData, keep: impl Fn(StopKind, f64) -> bool) -> Vec<(f64, f64)> {
     d.safety
@@ -377,6 +413,7 @@ const PANEL_PX: u32 = 380;
 pub fn figure(d: &RunData) -> Figure {
     let mut panels = vec![rotor_speed_panel(d), shaft_angle_panel(d)];
     panels.extend(load_factor_panel(d));
+    panels.extend(airspeed_panel(d));
     panels.push(flap_panel(d, 180.0));
     panels.push(flap_panel(d, 0.0));
     panels.extend(teeter_panel(d));
@@ -389,5 +426,27 @@ pub fn figure(d: &RunData) -> Figure {
         panels,
         legend_title: None,
         size_px: Some((1400, height)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::airspeed_varies;
+
+    #[test]
+    fn the_airspeed_varies_beyond_one_percent_of_its_mean() {
+        // Constant (at any speed, hovering included), or one row: no panel.
+        assert!(!airspeed_varies(&[36.48; 50]));
+        assert!(!airspeed_varies(&[0.0; 3]));
+        assert!(!airspeed_varies(&[35.0]));
+        assert!(!airspeed_varies(&[]));
+        // 35 → 29 m/s (the pull-up of examples/autogyro_parabola.toml).
+        assert!(airspeed_varies(&[35.0, 33.0, 29.0, 31.0]));
+        // Within 1 % of the mean (40 m/s: 0.4 m/s) it does not, beyond it does.
+        assert!(!airspeed_varies(&[40.0, 40.39, 40.0]));
+        assert!(airspeed_varies(&[40.0, 40.5, 40.0]));
+        // Empty cells (NaN) are left out.
+        assert!(!airspeed_varies(&[40.0, f64::NAN, 40.0]));
+        assert!(airspeed_varies(&[0.0, f64::NAN, 1.0]));
     }
 }
