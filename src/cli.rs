@@ -127,9 +127,10 @@ Run a time simulation of the rotor described by CONFIG (TOML) and write into DIR
   revolutions.csv       per-revolution means (rotor speed, lift, load factor, C_T, μ)
   run.png, run.svg      with --plot: rotor speed (every row and per revolution, with the
                         [limits]), shaft angle, load factor (with [aircraft] mass_kg, and
-                        the pilot's target), each blade's flap angle at ψ = 180° and 0°
-                        (with the stops and limits.clearance_flap_deg), the teeter angle
-                        of a teetering hub, and the stop contacts, against time";
+                        the pilot's target), the airspeed when it varies (by over 1 % of
+                        its mean), each blade's flap angle at ψ = 180° and 0° (with the
+                        stops and limits.clearance_flap_deg), the teeter angle of a
+                        teetering hub, and the stop contacts, against time";
 
 /// Simulator of autorotating (gyroplane) rotors: per-blade flapping and rotor-speed dynamics.
 #[derive(Debug, Parser)]
@@ -356,7 +357,8 @@ pub struct SimulateArgs {
     #[arg(long, conflicts_with = "plot")]
     pub dry_run: bool,
     /// Also draw the run: run.png and run.svg (rotor speed with its limits, shaft
-    /// angle, load factor, flapping at ψ = 0° and 180°, teeter, stop contacts).
+    /// angle, load factor, airspeed when it varies, flapping at ψ = 0° and 180°,
+    /// teeter, stop contacts).
     #[arg(long)]
     pub plot: bool,
     /// Print nothing on success.
