@@ -170,14 +170,34 @@ fn step_state(
     stepping: bool,
     output: bool,
 ) {
-    if !(stepping || output) {
-        return;
+    if stepping || output {
+        step_state_with(
+            recorder,
+            sys,
+            t_s,
+            x,
+            stepping,
+            output,
+            sys.evaluate(t_s, x),
+        );
     }
+}
+
+/// [`step_state`] with the loads at (t, x) already evaluated.
+fn step_state_with(
+    recorder: &mut dyn Recorder,
+    sys: &RotorSystem<'_>,
+    t_s: f64,
+    x: &[f64],
+    stepping: bool,
+    output: bool,
+    evaluation: Evaluation,
+) {
     let record = Record {
         t_s,
         state: x,
         inputs: sys.inputs(t_s),
-        evaluation: &sys.evaluate(t_s, x),
+        evaluation: &evaluation,
     };
     if stepping {
         recorder.step(&record);
@@ -671,15 +691,26 @@ pub fn simulate(
         }
         prev.copy_from_slice(&x);
         prev_dx.copy_from_slice(&dx);
-        // dx = f(t, x) on entry; f(t + h, x_new) on return (reused next step).
-        rk.step_known_start(&sys, t, h, &mut x, &mut dx);
+        // dx = f(t, x) on entry; f(t + h, x_new) after the step (reused next
+        // step). A step that is recorded or seen takes its end derivative and
+        // its record from one evaluation of the loads.
+        rk.step_stages(&sys, t, h, &mut x, &dx);
         let t_new = if t + h >= end * (1.0 - 1e-12) {
             end
         } else {
             t + h
         };
+        let output =
+            recording && ((step + 1) % spec.output_every_steps.max(1) == 0 || t_new >= end);
+        let mut evaluation = if (stepping || output) && t_new == t + h {
+            Some(sys.evaluate_with_rates(t_new, &x, &mut dx))
+        } else {
+            sys.rhs(t + h, &x, &mut dx);
+            None
+        };
         if update_quasi_static(&sys, t_new, &mut x, &mut window)? {
             sys.rhs(t_new, &x, &mut dx); // v_i changed between steps
+            evaluation = None;
         }
         check_finite(&x, t_new, &layout, prev[StateLayout::OMEGA])?;
         step += 1;
@@ -706,8 +737,10 @@ pub fn simulate(
         report_crossings(&sys, t, h, &prev, &prev_dx, &x, &dx, recorder);
         t = t_new;
         track_extremes(&mut summary, model, t, &x);
-        let output = recording && (step % spec.output_every_steps.max(1) == 0 || t >= end);
-        step_state(recorder, &sys, t, &x, stepping, output);
+        match evaluation {
+            Some(e) => step_state_with(recorder, &sys, t, &x, stepping, output, e),
+            None => step_state(recorder, &sys, t, &x, stepping, output),
+        }
         if closed_loop {
             // The recorders fed the step back into the inputs.
             sys.rhs(t, &x, &mut dx);

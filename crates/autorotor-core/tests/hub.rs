@@ -297,6 +297,11 @@ proptest! {
         // The hub's yaw equation: I_hub Ω̇ = (blades' moment) + Q_ext.
         let mut dx = vec![0.0; x.len()];
         sys.rhs(t, &x, &mut dx);
+        // A recorded step's end derivative and record come from one
+        // evaluation of the loads: exactly what the two give apart.
+        let mut dx_both = vec![0.0; x.len()];
+        prop_assert_eq!(sys.evaluate_with_rates(t, &x, &mut dx_both), sys.evaluate(t, &x));
+        prop_assert_eq!(&dx_both, &dx);
         let yaw = r.hub_polar_inertia_kg_m2() * dx[StateLayout::OMEGA] - 120.0;
         prop_assert!((hub.yaw_moment_nm - yaw).abs() < 1e-9 * moment_scale,
             "yaw {} vs I_hub Ω̇ − Q_ext = {yaw}", hub.yaw_moment_nm);

@@ -585,6 +585,11 @@ fn teeter_axis_carries_only_the_spring_moment() {
     for (psi, bt, btd) in [(0.3f64, 0.05, 1.0), (2.0, -0.1, -2.0)] {
         let x = teeter_state(&model, psi, 38.0, bt, btd);
         let ev = sys.evaluate(0.0, &x);
+        // One evaluation of the loads for the record and the rates: the same.
+        let (mut dx, mut dx_both) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+        sys.rhs(0.0, &x, &mut dx);
+        assert_eq!(sys.evaluate_with_rates(0.0, &x, &mut dx_both), ev);
+        assert_eq!(dx_both, dx);
         let m = ev.hinges.iter().fold([0.0; 3], |a, h| {
             [
                 a[0] + h.moment_nm[0],

@@ -56,6 +56,22 @@ impl Rk4 {
         sys.rhs(t + h, x, dxdt0);
     }
 
+    /// Advance `x` from `t` to `t + h` with the derivative at the start
+    /// known (`dxdt0 = f(t, x)`): three stage evaluations and no end
+    /// derivative, which the caller forms itself (e.g. together with the
+    /// outputs of the step, from the same evaluation).
+    pub fn step_stages<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &S,
+        t: f64,
+        h: f64,
+        x: &mut [f64],
+        dxdt0: &[f64],
+    ) {
+        self.k1.copy_from_slice(dxdt0);
+        self.stages_2_to_4(sys, t, h, x);
+    }
+
     fn stages_2_to_4<S: OdeSystem + ?Sized>(&mut self, sys: &S, t: f64, h: f64, x: &mut [f64]) {
         axpy(&mut self.tmp, x, 0.5 * h, &self.k1);
         sys.rhs(t + 0.5 * h, &self.tmp, &mut self.k2);

@@ -298,19 +298,36 @@ impl<'a> RotorSystem<'a> {
     /// here only, for output: the equations of motion do not need them.
     pub fn evaluate(&self, t_s: f64, x: &[f64]) -> Evaluation {
         let u = self.inputs(t_s);
-        let v_i = self.induced_velocity(x);
         let flow = self.blade_flow(&u, x);
         let psi = x[StateLayout::PSI].sin_cos();
         let blades: Vec<BladeLoads> = (0..self.model.rotor.blades)
             .map(|n| self.blade(&flow, psi, x, n).0)
             .collect();
+        self.evaluation_of(&u, x, blades)
+    }
+
+    /// [`RotorSystem::evaluate`] and the right-hand side ([`OdeSystem::rhs`],
+    /// into `dx`) at (t, x) from one evaluation of the blade loads: a
+    /// recorded step's end derivative and its record. Both are exactly what
+    /// the two would give apart.
+    pub fn evaluate_with_rates(&self, t_s: f64, x: &[f64], dx: &mut [f64]) -> Evaluation {
+        let u = self.inputs(t_s);
+        let mut blades = vec![BladeLoads::default(); self.model.rotor.blades];
+        self.derivatives_seen(&u, x, dx, &mut |n, loads| blades[n] = *loads);
+        self.evaluation_of(&u, x, blades)
+    }
+
+    /// The evaluation at (u, x) of the blades' loads `blades`: their
+    /// total, what they put on the hub and the Glauert residual.
+    fn evaluation_of(&self, u: &Inputs, x: &[f64], blades: Vec<BladeLoads>) -> Evaluation {
+        let v_i = self.induced_velocity(x);
         let mut total = BladeLoads::default();
         for loads in &blades {
             total.add(loads);
         }
-        let disk = self.disk_flow(&u);
+        let disk = self.disk_flow(u);
         let glauert = disk.glauert_residual(v_i, self.thrust_per_2rho_a(total.thrust_n));
-        let hinges = self.hinge_loads(&u, x, &blades, total.torque_nm);
+        let hinges = self.hinge_loads(u, x, &blades, total.torque_nm);
         Evaluation {
             total,
             hub: HubLoads::of(&hinges),
@@ -518,12 +535,25 @@ impl RotorSystem<'_> {
     /// Fills dx and returns the aerodynamic torque, N·m.
     #[inline]
     fn derivatives(&self, u: &Inputs, x: &[f64], dx: &mut [f64]) -> f64 {
+        self.derivatives_seen(u, x, dx, &mut |_, _| {})
+    }
+
+    /// [`RotorSystem::derivatives`], showing `seen` each blade's loads
+    /// (blade index, loads) as they are formed.
+    #[inline]
+    fn derivatives_seen(
+        &self,
+        u: &Inputs,
+        x: &[f64],
+        dx: &mut [f64],
+        seen: &mut impl FnMut(usize, &BladeLoads),
+    ) -> f64 {
         let m = self.model;
         let v_i = self.induced_velocity(x);
         let flow = self.blade_flow(u, x);
         let (torque, forcing) = match &m.rotor.hub {
-            Hub::Articulated => self.articulated_rates(u, x, dx, &flow),
-            Hub::Teetering(t) => self.pair_rates(u, x, dx, &flow, t),
+            Hub::Articulated => self.articulated_rates(u, x, dx, &flow, seen),
+            Hub::Teetering(t) => self.pair_rates(u, x, dx, &flow, t, seen),
         };
         dx[StateLayout::PSI] = x[StateLayout::OMEGA];
         let in_air = m.atmosphere.density_kg_m3 > 0.0;
@@ -564,6 +594,7 @@ impl RotorSystem<'_> {
         x: &[f64],
         dx: &mut [f64],
         flow: &BladeFlow,
+        seen: &mut impl FnMut(usize, &BladeLoads),
     ) -> (f64, InflowForcing) {
         let m = self.model;
         let b = m.rotor.blades;
@@ -580,6 +611,7 @@ impl RotorSystem<'_> {
         for n in 0..b {
             let a = self.articulated_attitude(psi, x, n);
             let loads = self.articulated_blade_loads(flow, &a);
+            seen(n, &loads);
             torque += loads.torque_nm;
             forcing.thrust_n += loads.thrust_n;
             if harmonic {

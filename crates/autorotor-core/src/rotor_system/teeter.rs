@@ -326,6 +326,7 @@ impl RotorSystem<'_> {
         dx: &mut [f64],
         flow: &BladeFlow,
         t: &Teeter,
+        seen: &mut impl FnMut(usize, &BladeLoads),
     ) -> (f64, InflowForcing) {
         let psi = x[StateLayout::PSI].sin_cos();
         let pb = [self.pair_blade(t, psi, x, 0), self.pair_blade(t, psi, x, 1)];
@@ -333,6 +334,8 @@ impl RotorSystem<'_> {
             self.pair_blade_loads(flow, &pb[0]),
             self.pair_blade_loads(flow, &pb[1]),
         ];
+        seen(0, &loads[0]);
+        seen(1, &loads[1]);
         let mut torque = 0.0;
         let mut forcing = InflowForcing::default();
         for (b, l) in pb.iter().zip(&loads) {
