@@ -496,12 +496,30 @@ impl<'a> TorqueAnalysis<'a> {
     /// crossing is a jump of ⟨Q⟩ (located only on cold-started trims), or
     /// no stable crossing is met.
     pub fn fastest_stable_root(&mut self, speeds: SpeedRange) -> Option<Equilibrium> {
+        let full = self.trimmer.options();
         let mut above: Option<(f64, f64)> = None;
         for w in speeds.speeds_rad_s().into_iter().rev() {
-            let guess = self.cache.last().map(|(_, s)| s.clone());
-            let trim = self.trimmer.trim_from(w, guess.as_deref()).ok()?;
+            // The scan needs only the sign of ⟨Q⟩: its trims stop at
+            // SCAN_TOLERANCE and are kept only as warm starts (a bracket's
+            // ends are trimmed again, warm, to the full tolerance). Each
+            // starts from the line through the two states above it.
+            let guess = match self.cache.as_slice() {
+                [.., (w2, s2), (w1, s1)] => {
+                    let f = (w - w1) / (w1 - w2);
+                    Some(s1.iter().zip(s2).map(|(a, b)| a + f * (a - b)).collect())
+                }
+                [(_, s1)] => Some(s1.clone()),
+                [] => None,
+            };
+            self.trimmer.set_options(TrimOptions {
+                tolerance: full.tolerance.max(SCAN_TOLERANCE),
+                ..full
+            });
+            let scanned = self.trimmer.trim_from(w, guess.as_deref());
+            self.trimmer.set_options(full);
+            let trim = scanned.ok()?;
             let q = trim.averages.net_torque_nm;
-            self.remember(trim);
+            self.cache.push((w, trim.state));
             if let Some((w_hi, q_hi)) = above {
                 // The same test as the whole scan's: a zero or a sign change.
                 if q == 0.0 || q.signum() != q_hi.signum() {
@@ -539,6 +557,11 @@ const BRANCH_CHANGE_RAD: f64 = 1e-4;
 /// Tolerance, relative in Ω, to which a jump of ⟨Q⟩ across zero is located
 /// (bisection on cold-started trims, docs/theory.md §8.4).
 pub const JUMP_TOLERANCE: f64 = 1e-6;
+
+/// Periodicity tolerance (rad) of the trims of a top-down scan
+/// ([`TorqueAnalysis::fastest_stable_root`]), which need only the sign of
+/// ⟨Q⟩.
+const SCAN_TOLERANCE: f64 = 1e-7;
 
 /// Tolerance, relative in Ω, of a root refined by Brent's method (the
 /// default [`EquilibriumOptions::omega_tolerance`]).

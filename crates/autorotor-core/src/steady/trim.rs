@@ -279,6 +279,19 @@ impl<'a> Trimmer<'a> {
         self.sys.model
     }
 
+    /// The trim options in use.
+    pub fn options(&self) -> TrimOptions {
+        self.options
+    }
+
+    /// Use `options` for the trims from now on (the same azimuth step:
+    /// a different step is a different discrete system, and the chord and
+    /// states carried over would not fit it).
+    pub fn set_options(&mut self, options: TrimOptions) {
+        debug_assert_eq!(options.step_rad, self.options.step_rad);
+        self.options = options;
+    }
+
     /// The last Jacobian formed (for a trim at nearby inputs).
     pub fn chord(&self) -> Option<&Chord> {
         self.last_jacobian.as_ref()
