@@ -295,3 +295,50 @@ fn warm_and_cold_trims_agree() {
         assert!(warm.iterations < cold.iterations + jacobian_segments);
     }
 }
+
+/// The free autorotation trim scans from the top down and refines only the
+/// first stable crossing (docs/theory.md §8.4): on the 6 ft rotor, whose
+/// torque curve also has a hump, it finds the stable equilibrium that the
+/// whole curve's refinement finds, to the root tolerance; with the range cut
+/// below that equilibrium (so that only the hump's crossing is left, ⟨Q⟩ > 0
+/// at the top), it reports that there is no stable one, as the whole curve
+/// says.
+#[test]
+fn top_down_free_trim_is_the_whole_curves_fastest_stable_root() {
+    let (model, man) = six_ft();
+    let options = EquilibriumOptions::default();
+    let whole = |speeds: SpeedRange| {
+        let mut a = TorqueAnalysis::new(&model, &man, options);
+        let curve = a.torque_curve(&speeds.speeds_rad_s());
+        a.equilibria(&curve).unwrap()
+    };
+    let speeds = SpeedRange::new(8.0, 100.0, 24).unwrap();
+    let all = whole(speeds);
+    let stable = all
+        .iter()
+        .filter(|e| e.stability == Stability::Stable)
+        .map(|e| e.omega_rad_s)
+        .fold(f64::NAN, f64::max);
+    assert!(hump_speed(&all).is_some(), "the 6 ft rotor has a hump");
+    let fast = autorotation_trim(&model, &man, speeds, options).unwrap();
+    eprintln!(
+        "6 ft rotor: top-down {} rad/s, whole curve {stable} rad/s",
+        fast.omega_rad_s
+    );
+    assert!((fast.omega_rad_s / stable - 1.0).abs() < 1e-9);
+    assert_eq!(fast.stability, Stability::Stable);
+
+    let below = SpeedRange::new(8.0, 0.9 * stable, 12).unwrap();
+    assert!(whole(below)
+        .iter()
+        .all(|e| e.stability == Stability::Unstable));
+    match autorotation_trim(&model, &man, below, options) {
+        Err(EquilibriumError::NoStableEquilibrium { torque_hi_nm, .. }) => {
+            assert!(
+                torque_hi_nm > 0.0,
+                "the rotor speeds up at the top: {torque_hi_nm}"
+            )
+        }
+        other => panic!("expected no stable equilibrium, got {other:?}"),
+    }
+}

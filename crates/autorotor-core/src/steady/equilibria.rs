@@ -492,12 +492,14 @@ impl<'a> TorqueAnalysis<'a> {
     /// (the branch a spun-up rotor follows as it slows), until ⟨Q⟩ turns
     /// from negative above to positive below; that bracket is refined as
     /// [`TorqueAnalysis::equilibria`] refines it, so the root is the one the
-    /// whole scan finds. `None` when this cannot decide: a trim fails, the
-    /// crossing is a jump of ⟨Q⟩ (located only on cold-started trims), or
-    /// no stable crossing is met.
-    pub fn fastest_stable_root(&mut self, speeds: SpeedRange) -> Option<Equilibrium> {
+    /// whole scan finds. A crossing the other way (⟨Q⟩ rising through zero
+    /// as Ω rises) is unstable whatever its refinement finds, and is passed
+    /// by. [`TopDown::Undecided`] when a trim fails or the stable crossing is
+    /// a jump of ⟨Q⟩ (located only on cold-started trims).
+    pub fn fastest_stable_root(&mut self, speeds: SpeedRange) -> TopDown {
         let full = self.trimmer.options();
         let mut above: Option<(f64, f64)> = None;
+        let mut torque_hi_nm = f64::NAN;
         for w in speeds.speeds_rad_s().into_iter().rev() {
             // The scan needs only the sign of ⟨Q⟩: its trims stop at
             // SCAN_TOLERANCE and are kept only as warm starts (a bracket's
@@ -517,22 +519,31 @@ impl<'a> TorqueAnalysis<'a> {
             });
             let scanned = self.trimmer.trim_from(w, guess.as_deref());
             self.trimmer.set_options(full);
-            let trim = scanned.ok()?;
+            let Ok(trim) = scanned else {
+                return TopDown::Undecided;
+            };
             let q = trim.averages.net_torque_nm;
             self.cache.push((w, trim.state));
-            if let Some((w_hi, q_hi)) = above {
-                // The same test as the whole scan's: a zero or a sign change.
-                if q == 0.0 || q.signum() != q_hi.signum() {
-                    match self.refine(w, w_hi).ok()? {
-                        Some(e) if matches!(e.crossing, Crossing::Jump { .. }) => return None,
-                        Some(e) if e.stability == Stability::Stable => return Some(e),
-                        _ => {}
+            match above {
+                // A stable crossing, as the whole scan classifies one (positive
+                // below, negative above): refined.
+                Some((w_hi, q_hi)) if q > 0.0 && q_hi < 0.0 => match self.refine(w, w_hi) {
+                    Ok(Some(e)) if matches!(e.crossing, Crossing::Jump { .. }) => {
+                        return TopDown::Undecided
                     }
-                }
+                    Ok(Some(e)) if e.stability == Stability::Stable => return TopDown::Found(e),
+                    Ok(_) => {}
+                    Err(_) => return TopDown::Undecided,
+                },
+                Some(_) => {}
+                None => torque_hi_nm = q,
             }
             above = Some((w, q));
         }
-        None
+        TopDown::NoneStable {
+            torque_lo_nm: above.map_or(f64::NAN, |(_, q)| q),
+            torque_hi_nm,
+        }
     }
 
     /// d⟨Q⟩/dΩ at Ω by a central difference.
@@ -540,6 +551,25 @@ impl<'a> TorqueAnalysis<'a> {
         let d = self.options.slope_step * omega;
         Ok((self.net_torque(omega + d)? - self.net_torque(omega - d)?) / (2.0 * d))
     }
+}
+
+/// What a top-down scan for the fastest stable root found
+/// ([`TorqueAnalysis::fastest_stable_root`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum TopDown {
+    /// The fastest stable equilibrium.
+    Found(Equilibrium),
+    /// Every scan speed trimmed and no stable crossing among them: ⟨Q⟩
+    /// (from the scan's trims, N·m) at the lowest and the highest speed.
+    NoneStable {
+        /// ⟨Q⟩ at the lowest scan speed, N·m.
+        torque_lo_nm: f64,
+        /// ⟨Q⟩ at the highest scan speed, N·m.
+        torque_hi_nm: f64,
+    },
+    /// The scan cannot decide (a trim failed, or the stable crossing is a
+    /// jump): the whole torque curve is needed.
+    Undecided,
 }
 
 /// Largest change of the mean and first-harmonic flapping between two trims.
@@ -657,17 +687,31 @@ fn interpolate(pts: &[(f64, f64)], x: f64) -> Option<f64> {
 ///
 /// The fast path ([`TorqueAnalysis::fastest_stable_root`], docs/theory.md
 /// §8.4) scans from the top speed down and refines only the first stable
-/// root it meets; where it cannot decide (a trim fails, or the crossing is
-/// a jump of ⟨Q⟩) the whole torque curve and all its equilibria are formed,
-/// as [`TorqueAnalysis::equilibria`] does, and the fastest stable one kept.
+/// root it meets, and finds none where it meets no stable crossing; where
+/// it cannot decide (a trim fails, or the crossing is a jump of ⟨Q⟩) the
+/// whole torque curve and all its equilibria are formed, as
+/// [`TorqueAnalysis::equilibria`] does, and the fastest stable one kept.
 pub fn autorotation_trim(
     model: &RotorModel,
     maneuver: &Maneuver,
     speeds: SpeedRange,
     options: EquilibriumOptions,
 ) -> Result<Equilibrium, EquilibriumError> {
-    if let Some(e) = TorqueAnalysis::new(model, maneuver, options).fastest_stable_root(speeds) {
-        return Ok(e);
+    match TorqueAnalysis::new(model, maneuver, options).fastest_stable_root(speeds) {
+        TopDown::Found(e) => return Ok(e),
+        TopDown::NoneStable {
+            torque_lo_nm,
+            torque_hi_nm,
+        } => {
+            return Err(EquilibriumError::NoStableEquilibrium {
+                omega_lo_rad_s: speeds.lo_rad_s(),
+                omega_hi_rad_s: speeds.hi_rad_s(),
+                torque_lo_nm,
+                torque_hi_nm,
+                detail: String::new(),
+            })
+        }
+        TopDown::Undecided => {}
     }
     let mut analysis = TorqueAnalysis::new(model, maneuver, options);
     let curve = analysis.torque_curve(&speeds.speeds_rad_s());
