@@ -531,7 +531,9 @@ impl<'a> TorqueAnalysis<'a> {
                     Ok(Some(e)) if matches!(e.crossing, Crossing::Jump { .. }) => {
                         return TopDown::Undecided
                     }
-                    Ok(Some(e)) if e.stability == Stability::Stable => return TopDown::Found(e),
+                    Ok(Some(e)) if e.stability == Stability::Stable => {
+                        return TopDown::Found(Box::new(e))
+                    }
                     Ok(_) => {}
                     Err(_) => return TopDown::Undecided,
                 },
@@ -557,8 +559,8 @@ impl<'a> TorqueAnalysis<'a> {
 /// ([`TorqueAnalysis::fastest_stable_root`]).
 #[derive(Clone, Debug, PartialEq)]
 pub enum TopDown {
-    /// The fastest stable equilibrium.
-    Found(Equilibrium),
+    /// The fastest stable equilibrium (boxed: it carries a whole trim).
+    Found(Box<Equilibrium>),
     /// Every scan speed trimmed and no stable crossing among them: ⟨Q⟩
     /// (from the scan's trims, N·m) at the lowest and the highest speed.
     NoneStable {
@@ -698,7 +700,7 @@ pub fn autorotation_trim(
     options: EquilibriumOptions,
 ) -> Result<Equilibrium, EquilibriumError> {
     match TorqueAnalysis::new(model, maneuver, options).fastest_stable_root(speeds) {
-        TopDown::Found(e) => return Ok(e),
+        TopDown::Found(e) => return Ok(*e),
         TopDown::NoneStable {
             torque_lo_nm,
             torque_hi_nm,
