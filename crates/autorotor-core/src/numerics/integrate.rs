@@ -38,28 +38,12 @@ impl Rk4 {
         self.stages_2_to_4(sys, t, h, x);
     }
 
-    /// As [`Rk4::step`], with the derivative at the start already known
-    /// (`dxdt0 = f(t, x)`, e.g. the end derivative of the previous step): three
-    /// stage evaluations, then f(t + h, x) into `dxdt0` (four in all, as
-    /// [`Rk4::step`]; the end derivative serves the caller, e.g. for Hermite
-    /// interpolation, and the next step).
-    pub fn step_known_start<S: OdeSystem + ?Sized>(
-        &mut self,
-        sys: &S,
-        t: f64,
-        h: f64,
-        x: &mut [f64],
-        dxdt0: &mut [f64],
-    ) {
-        self.k1.copy_from_slice(dxdt0);
-        self.stages_2_to_4(sys, t, h, x);
-        sys.rhs(t + h, x, dxdt0);
-    }
-
     /// Advance `x` from `t` to `t + h` with the derivative at the start
-    /// known (`dxdt0 = f(t, x)`): three stage evaluations and no end
-    /// derivative, which the caller forms itself (e.g. together with the
-    /// outputs of the step, from the same evaluation).
+    /// known (`dxdt0 = f(t, x)`, e.g. the end derivative of the previous
+    /// step): three stage evaluations and no end derivative, which the
+    /// caller forms itself (the simulation driver forms it together with the
+    /// step's record, from one evaluation of the loads, and uses it for the
+    /// Hermite interpolation of azimuth crossings and the next step).
     pub fn step_stages<S: OdeSystem + ?Sized>(
         &mut self,
         sys: &S,
