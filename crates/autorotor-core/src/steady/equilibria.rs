@@ -500,12 +500,15 @@ impl<'a> TorqueAnalysis<'a> {
         let full = self.trimmer.options();
         let mut above: Option<(f64, f64)> = None;
         let mut torque_hi_nm = f64::NAN;
+        // The scan's own states, for its predictions (a refinement adds
+        // states close together to the cache).
+        let mut path: Vec<(f64, Vec<f64>)> = Vec::new();
         for w in speeds.speeds_rad_s().into_iter().rev() {
             // The scan needs only the sign of ⟨Q⟩: its trims stop at
             // SCAN_TOLERANCE and are kept only as warm starts (a bracket's
             // ends are trimmed again, warm, to the full tolerance). Each
             // starts from the line through the two states above it.
-            let guess = match self.cache.as_slice() {
+            let guess = match path.as_slice() {
                 [.., (w2, s2), (w1, s1)] => {
                     let f = (w - w1) / (w1 - w2);
                     Some(s1.iter().zip(s2).map(|(a, b)| a + f * (a - b)).collect())
@@ -523,7 +526,8 @@ impl<'a> TorqueAnalysis<'a> {
                 return TopDown::Undecided;
             };
             let q = trim.averages.net_torque_nm;
-            self.cache.push((w, trim.state));
+            self.cache.push((w, trim.state.clone()));
+            path.push((w, trim.state));
             match above {
                 // A stable crossing, as the whole scan classifies one (positive
                 // below, negative above): refined.
