@@ -246,7 +246,7 @@ const SUPERSAMPLE: u32 = 2;
 pub trait Drawing {
     /// Width and height, pixels.
     fn size_px(&self) -> (u32, u32);
-    /// Draw onto `root` at `scale` (1 for SVG, [`SUPERSAMPLE`] for PNG).
+    /// Draw onto `root` at `scale` (1 for SVG, `SUPERSAMPLE` for PNG).
     fn draw_on<DB: DrawingBackend>(
         &self,
         root: &DrawingArea<DB, Shift>,
