@@ -53,29 +53,12 @@ impl ParametricAirfoil {
     /// Coefficients with sin α, cos α supplied.
     #[inline]
     pub fn coefficients_at(&self, alpha: &AngleOfAttack) -> Coefficients {
-        let a = wrap_pi(alpha.rad);
-        let abs_a = a.abs();
-        if abs_a <= self.stall_rad {
-            Coefficients {
-                cl: self.lift_slope_per_rad * a,
-                cd: self.cd0 + self.cd1_per_rad * abs_a + self.cd2_per_rad2 * a * a,
-                cm: 0.0,
-            }
-        } else {
-            let (s, c) = alpha.sin_cos();
-            Coefficients {
-                cl: self.cd90 * s * c,
-                cd: self.cd0 + self.cd90 * s * s,
-                cm: 0.0,
-            }
-        }
+        let (cl, cd) = self.lift_drag(wrap_pi(alpha.rad), || alpha.sin_cos());
+        Coefficients { cl, cd, cm: 0.0 }
     }
-}
 
-impl ParametricAirfoil {
     /// Lift and drag coefficients of a chunk of blade elements: what
-    /// [`ParametricAirfoil::coefficients_at`] gives each, with both regimes
-    /// formed and one selected (no branch, so that the loop vectorises).
+    /// [`ParametricAirfoil::coefficients_at`] gives each.
     #[inline(always)]
     pub(crate) fn coefficients_chunk(
         &self,
@@ -85,20 +68,25 @@ impl ParametricAirfoil {
     ) {
         let wrapped = alpha.wrapped_rad();
         for j in 0..CHUNK {
-            let a = wrapped[j];
-            let abs_a = a.abs();
-            let (s, c) = (alpha.sin[j], alpha.cos[j]);
-            let attached = abs_a <= self.stall_rad;
-            cl[j] = if attached {
-                self.lift_slope_per_rad * a
-            } else {
-                self.cd90 * s * c
-            };
-            cd[j] = if attached {
-                self.cd0 + self.cd1_per_rad * abs_a + self.cd2_per_rad2 * a * a
-            } else {
-                self.cd0 + self.cd90 * s * s
-            };
+            (cl[j], cd[j]) = self.lift_drag(wrapped[j], || (alpha.sin[j], alpha.cos[j]));
+        }
+    }
+
+    /// The polar (the module's formulas): $(c_l, c_d)$ at α wrapped into
+    /// (−π, π], with `sin_cos` giving sin α and cos α for the flat plate
+    /// beyond stall. Both regimes are cheap and free of side effects, so the
+    /// chunk loop can form both and select (it vectorises).
+    #[inline(always)]
+    fn lift_drag(&self, a: f64, sin_cos: impl FnOnce() -> (f64, f64)) -> (f64, f64) {
+        let abs_a = a.abs();
+        if abs_a <= self.stall_rad {
+            (
+                self.lift_slope_per_rad * a,
+                self.cd0 + self.cd1_per_rad * abs_a + self.cd2_per_rad2 * a * a,
+            )
+        } else {
+            let (s, c) = sin_cos();
+            (self.cd90 * s * c, self.cd0 + self.cd90 * s * s)
         }
     }
 }
