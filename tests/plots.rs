@@ -86,6 +86,20 @@ fn figure(dir: &Path, stem: &str) -> String {
     svg
 }
 
+/// `simulate CONFIG --out OUT --plot -q`, which must succeed: its run.svg.
+fn simulate_plot(config: &Path, out: &Path) -> String {
+    let o = autorotor(&[
+        "simulate",
+        path_str(config),
+        "--out",
+        path_str(out),
+        "--plot",
+        "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    figure(out, "run")
+}
+
 /// The same figure files in both directories.
 fn same_figure(a: &Path, b: &Path, stem: &str) {
     for ext in ["png", "svg"] {
@@ -250,14 +264,7 @@ fn report_run_figure_draws_its_limits_its_stops_and_every_contact() {
 
     // Deterministic: the same files on a rerun.
     let again = tmp.path().join("again");
-    let o = autorotor(&[
-        "simulate",
-        path_str(&config),
-        "--out",
-        path_str(&again),
-        "--plot",
-    ]);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    simulate_plot(&config, &again);
     same_figure(&out, &again, "run");
 
     // Without --plot no figure, and an earlier run's figure is removed.
@@ -272,16 +279,7 @@ fn report_teetering_run_figure_draws_the_teeter_angle_between_the_stops() {
     let tmp = TempDir::new().unwrap();
     let example = Path::new(ROOT).join("examples/teetering_pushover.toml");
     let out = tmp.path().join("out");
-    let o = autorotor(&[
-        "simulate",
-        path_str(&example),
-        "--out",
-        path_str(&out),
-        "--plot",
-        "-q",
-    ]);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let svg = figure(&out, "run");
+    let svg = simulate_plot(&example, &out);
     assert!(svg.contains("teeter stop 7°") && svg.contains("teeter stop −7°"));
     assert!(svg.contains("teeter angle [deg]"));
     // No mass: no load factor. Rotor speed, shaft angle, β at 180° and 0°, teeter.
@@ -307,16 +305,7 @@ fn report_piloted_run_figure_draws_the_load_factor_it_was_asked_for() {
     let tmp = TempDir::new().unwrap();
     let config = write(tmp.path(), "pilot.toml", &piloted());
     let out = tmp.path().join("out");
-    let o = autorotor(&[
-        "simulate",
-        path_str(&config),
-        "--out",
-        path_str(&out),
-        "--plot",
-        "-q",
-    ]);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let svg = figure(&out, "run");
+    let svg = simulate_plot(&config, &out);
     for label in [
         "target n(t) (maneuver.load_factor)",
         "shaft angle α_s (pilot) [deg]",
@@ -344,16 +333,7 @@ fn report_piloted_run_figure_draws_the_load_factor_it_was_asked_for() {
         &format!("{}\n[pilot]\nflight_path = true\n", piloted()),
     );
     let out = tmp.path().join("path");
-    let o = autorotor(&[
-        "simulate",
-        path_str(&config),
-        "--out",
-        path_str(&out),
-        "--plot",
-        "-q",
-    ]);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let svg = figure(&out, "run");
+    let svg = simulate_plot(&config, &out);
     assert!(svg.contains(AIRSPEED_LABEL), "no airspeed panel");
     let v = history_column(&out, "airspeed_m_s");
     let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -413,15 +393,7 @@ fn report_run_figure_draws_the_airspeed_when_it_varies() {
     let run = |name: &str, text: &str, again: bool| {
         let config = write(tmp.path(), &format!("{name}.toml"), text);
         let out = tmp.path().join(if again { "again" } else { name });
-        let o = autorotor(&[
-            "simulate",
-            path_str(&config),
-            "--out",
-            path_str(&out),
-            "--plot",
-            "-q",
-        ]);
-        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        simulate_plot(&config, &out);
         out
     };
     // 36.48 → 32 m/s: rotor speed, shaft angle, load factor, airspeed, β at 180° and 0°.
@@ -653,16 +625,7 @@ fn the_readme_pushover_runs_as_the_readme_says() {
     let tmp = TempDir::new().unwrap();
     let example = Path::new(ROOT).join("examples/pushover_plot.toml");
     let out = tmp.path().join("out");
-    let o = autorotor(&[
-        "simulate",
-        path_str(&example),
-        "--out",
-        path_str(&out),
-        "--plot",
-        "-q",
-    ]);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let svg = figure(&out, "run");
+    let svg = simulate_plot(&example, &out);
     let summary = json(&fs::read_to_string(out.join("summary.json")).unwrap());
     let s = &summary["safety"];
     assert_eq!(s["verdict"], "unsafe");

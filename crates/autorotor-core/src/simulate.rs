@@ -161,7 +161,8 @@ pub struct AzimuthCrossing {
 
 /// Give the step that reached `x` at `t_s` to a recorder that wants every
 /// step (`stepping`, [`Recorder::wants_steps`]), and record it when it is an
-/// output step (`output`); the loads are evaluated once for both.
+/// output step (`output`); the loads are evaluated once for both, or come
+/// already evaluated (`evaluation`, from the step's end derivative).
 fn step_state(
     recorder: &mut dyn Recorder,
     sys: &RotorSystem<'_>,
@@ -169,30 +170,12 @@ fn step_state(
     x: &[f64],
     stepping: bool,
     output: bool,
+    evaluation: Option<Evaluation>,
 ) {
-    if stepping || output {
-        step_state_with(
-            recorder,
-            sys,
-            t_s,
-            x,
-            stepping,
-            output,
-            sys.evaluate(t_s, x),
-        );
+    if !(stepping || output) {
+        return;
     }
-}
-
-/// [`step_state`] with the loads at (t, x) already evaluated.
-fn step_state_with(
-    recorder: &mut dyn Recorder,
-    sys: &RotorSystem<'_>,
-    t_s: f64,
-    x: &[f64],
-    stepping: bool,
-    output: bool,
-    evaluation: Evaluation,
-) {
+    let evaluation = evaluation.unwrap_or_else(|| sys.evaluate(t_s, x));
     let record = Record {
         t_s,
         state: x,
@@ -649,7 +632,7 @@ pub fn simulate(
     let recording = recorder.wants_records();
     let stepping = recorder.wants_steps();
     let closed_loop = source.closed_loop();
-    step_state(recorder, &sys, t, &x, stepping, recording);
+    step_state(recorder, &sys, t, &x, stepping, recording, None);
     let mut summary = Summary {
         steps: 0,
         final_time_s: 0.0,
@@ -716,7 +699,7 @@ pub fn simulate(
         step += 1;
         if let Err(e) = check_domain(&x, t_new, &layout) {
             // The state that left the domain is the last record.
-            step_state(recorder, &sys, t_new, &x, stepping, recording);
+            step_state(recorder, &sys, t_new, &x, stepping, recording, None);
             return Err(e);
         }
         let tip_speed_m_s = x[StateLayout::OMEGA].abs() * model.rotor.radius_m;
@@ -737,10 +720,7 @@ pub fn simulate(
         report_crossings(&sys, t, h, &prev, &prev_dx, &x, &dx, recorder);
         t = t_new;
         track_extremes(&mut summary, model, t, &x);
-        match evaluation {
-            Some(e) => step_state_with(recorder, &sys, t, &x, stepping, output, e),
-            None => step_state(recorder, &sys, t, &x, stepping, output),
-        }
+        step_state(recorder, &sys, t, &x, stepping, output, evaluation);
         if closed_loop {
             // The recorders fed the step back into the inputs.
             sys.rhs(t, &x, &mut dx);
